@@ -1,0 +1,63 @@
+# Clyde: a SIMNON-style continuous-system simulation language for robot
+# manipulators. One project; a library target per folder; the clyde binary.
+cmake_minimum_required(VERSION 3.25)
+project(clyde VERSION 0.1 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(CLYDE_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(CLYDE_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+option(CLYDE_TESTS "Build the tests" ON)
+option(CLYDE_BENCH "Build the benchmarks" ON)
+
+add_compile_options(-Wall -Wextra -Werror)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12 at -O2/-O3 warns falsely about overlapping memcpy inside
+  # std::string's operator+ (GCC bug 105651); nothing of ours is involved.
+  add_compile_options(-Wno-restrict)
+endif()
+if(CLYDE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(CLYDE_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Boost 1.74 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+# SUNDIALS' own CMake package drags in MPI, PETSc and hypre; we need only the
+# serial solvers, so the libraries are found directly.
+find_path(SUNDIALS_INCLUDE_DIR cvode/cvode.h REQUIRED)
+set(sundials_components cvode arkode nvecserial sunmatrixdense sunlinsoldense
+    sunnonlinsolnewton sunnonlinsolfixedpoint)
+foreach(c IN LISTS sundials_components)
+  find_library(SUNDIALS_${c}_LIBRARY sundials_${c} REQUIRED)
+  list(APPEND SUNDIALS_LIBRARIES ${SUNDIALS_${c}_LIBRARY})
+endforeach()
+add_library(sundials_serial INTERFACE)
+target_include_directories(sundials_serial SYSTEM INTERFACE ${SUNDIALS_INCLUDE_DIR})
+target_link_libraries(sundials_serial INTERFACE ${SUNDIALS_LIBRARIES})
+
+add_subdirectory(lang)
+add_subdirectory(interpreter)
+
+if(EXISTS ${PROJECT_SOURCE_DIR}/interpreter/main.cpp)
+  add_executable(clyde interpreter/main.cpp)
+  target_link_libraries(clyde PRIVATE clyde_interp)
+endif()
+
+if(CLYDE_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

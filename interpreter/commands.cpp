@@ -1,0 +1,614 @@
+#include "interpreter/commands.hpp"
+
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "interpreter/const_eval.hpp"
+#include "interpreter/suggest.hpp"
+#include "lang/parse.hpp"
+
+namespace clyde::interp {
+
+namespace fs = std::filesystem;
+
+const std::vector<CommandInfo>& command_table() {
+  static const std::vector<CommandInfo> table = {
+      {"syst", "syst FILE ...", "load the systems of the named files together (replacing those loaded)",
+       &CommandRunner::syst},
+      {"par", "par [NAME[: VALUE] ...]", "set or show parameters", &CommandRunner::par},
+      {"init", "init [NAME[: VALUE] ...]", "set or show initial values of states",
+       &CommandRunner::init},
+      {"store", "store [VAR ...]", "choose the variables recorded during simu", &CommandRunner::store},
+      {"simu", "simu [T0 T1 [DT] | cont T2 [DT]]",
+       "simulate from T0 to T1 storing every DT; alone, repeat; cont, go on from the last state",
+       &CommandRunner::simu},
+      {"algor", "algor [METHOD [H]]",
+       "choose the integration method: dopri45 rkf45 adams bdf (variable step, H = largest step) "
+       "or rk4 euler (fixed step H)",
+       &CommandRunner::algor},
+      {"error", "error [REL [ABS]]", "set or show the error tolerances of variable-step methods",
+       &CommandRunner::error},
+      {"disp", "disp [VAR ... | solver | events]",
+       "show current values, the last run's solver statistics, or its events",
+       &CommandRunner::disp},
+      {"export", "export FILE [VAR ...]",
+       "write the last run's stored variables to FILE (.csv, or SIMNON's .d layout)",
+       &CommandRunner::export_results},
+      {"list", "list [sorted | FILE]", "show the sorted statements of the model, or a system file",
+       &CommandRunner::list},
+      {"help", "help [COMMAND]", "describe the commands", &CommandRunner::help},
+      {"stop", "stop", "leave Clyde", &CommandRunner::stop},
+  };
+  return table;
+}
+
+const CommandInfo* find_command(std::string_view lower_name) {
+  for (const CommandInfo& c : command_table())
+    if (c.name == lower_name) return &c;
+  return nullptr;
+}
+
+// ---- search path ---------------------------------------------------------
+
+std::optional<fs::path> find_on_path(const std::string& name, const std::vector<fs::path>& dirs) {
+  std::error_code ec;
+  const std::vector<std::string> names = {name, name + ".t"};
+  if (name.find('/') != std::string::npos) {
+    for (const std::string& n : names)
+      if (fs::is_regular_file(n, ec)) return fs::path(n);
+    return std::nullopt;
+  }
+  for (const fs::path& dir : dirs) {
+    // Files of the current directory are named without "./".
+    auto in_dir = [&](const fs::path& file) { return dir == "." ? file.filename() : file; };
+    for (const std::string& n : names)
+      if (fs::is_regular_file(dir / n, ec)) return in_dir(dir / n);
+    // Names are case-insensitive: ThreeLinkSys.t answers to threelinksys.
+    fs::directory_iterator it(dir.empty() ? fs::path(".") : dir, ec), end;
+    for (; !ec && it != end; it.increment(ec)) {
+      const std::string file = it->path().filename().string();
+      for (const std::string& n : names)
+        if (ast::lower(file) == ast::lower(n) && it->is_regular_file(ec)) return in_dir(it->path());
+    }
+  }
+  return std::nullopt;
+}
+
+// ---- argument access -----------------------------------------------------
+
+void CommandRunner::fail(uint32_t offset, const std::string& message, uint32_t length) {
+  UserError e;
+  e.diagnostics.error(src_, offset, message, length);
+  throw e;
+}
+
+void CommandRunner::fail_arg(size_t i, const std::string& message) {
+  const ast::CommandArg& a = cmd_.args[i];
+  fail(a.offset, message, std::max<uint32_t>(1, a.end - a.offset));
+}
+
+void CommandRunner::need_args(size_t min, size_t max) {
+  const CommandInfo* info = find_command(cmd_.verb.key);
+  const std::string usage = info ? " (usage: " + std::string(info->usage) + ")" : "";
+  if (cmd_.args.size() < min) fail(cmd_.end, "missing argument" + usage);
+  if (cmd_.args.size() > max) fail_arg(max, "unexpected argument" + usage);
+}
+
+const Model& CommandRunner::model() {
+  if (!s_.model_) fail(cmd_.offset, "no systems are loaded; load them first with 'syst FILE ...'",
+                       cmd_.verb.length());
+  return *s_.model_;
+}
+
+std::string CommandRunner::word(size_t i) {
+  const ast::CommandArg& a = cmd_.args[i];
+  if (a.kind == ast::CommandArg::Kind::Assignment)
+    fail_arg(i, "unexpected assignment here");
+  if (a.kind == ast::CommandArg::Kind::Word && !s_.frames_.empty()) {
+    const auto& args = s_.frames_.back().arguments;
+    if (auto it = args.find(ast::lower(a.text)); it != args.end()) return it->second;
+  }
+  return a.text;
+}
+
+double CommandRunner::value_of(const ast::Expr& e) {
+  Diagnostics diags;
+  NameLookup lookup = [&](const ast::Ref& r, Diagnostics& d) -> std::optional<double> {
+    if (!r.system && !s_.frames_.empty()) {
+      const auto& args = s_.frames_.back().arguments;
+      if (auto it = args.find(r.name.key); it != args.end()) {
+        // A macro argument stands for the text it was given.
+        auto src = std::make_shared<const Source>("<argument " + r.name.text + ">", it->second);
+        Diagnostics inner;
+        auto expr = parse_expression(src, 0, static_cast<uint32_t>(it->second.size()), inner);
+        std::optional<double> v;
+        if (expr) v = evaluate_constant(*expr, src, constants_only(src, ""), inner);
+        if (v) return v;
+        d.error(src_, r.name.offset,
+                "the macro argument '" + r.name.text + "' = '" + it->second + "' is not a number",
+                r.name.length());
+        return std::nullopt;
+      }
+    }
+    d.error(src_, r.name.offset, "'" + r.name.text + "' has no value here (a command argument "
+                                 "must be a number or a constant expression)",
+            r.name.length());
+    return std::nullopt;
+  };
+  auto v = evaluate_constant(e, src_, lookup, diags);
+  if (!v) throw UserError{diags};
+  return *v;
+}
+
+double CommandRunner::number(size_t i) {
+  const ast::CommandArg& a = cmd_.args[i];
+  if (a.kind != ast::CommandArg::Kind::Word) fail_arg(i, "expected a number");
+  Diagnostics diags;
+  auto expr = parse_expression(src_, a.offset, a.end, diags);
+  if (!expr) throw UserError{diags};
+  return value_of(*expr);
+}
+
+int CommandRunner::variable(std::string_view name, std::string_view system, uint32_t offset,
+                            uint32_t length) {
+  const Model& m = model();
+  const std::string key = ast::lower(name);
+  if (!system.empty()) {
+    const int s = m.find_system(ast::lower(system));
+    if (s < 0) {
+      std::vector<std::string> names;
+      for (const auto& sys : m.systems()) names.push_back(sys->name);
+      fail(offset, "no system named '" + std::string(system) + "'" +
+                       did_you_mean(system, names) + "; loaded: " + join(names),
+           length);
+    }
+    const int v = m.find_variable(key, s);
+    if (v < 0) {
+      std::vector<std::string> names;
+      for (const Variable& var : m.systems()[s]->vars) names.push_back(var.name);
+      fail(offset, m.systems()[s]->name + " has no variable '" + std::string(name) + "'" +
+                       did_you_mean(name, names),
+           length);
+    }
+    return v;
+  }
+  const std::vector<int> found = m.resolve_name(key);
+  if (found.empty()) {
+    std::vector<std::string> names;
+    for (const ModelVariable& v : m.variables()) names.push_back(v.name);
+    fail(offset, "no variable named '" + std::string(name) + "'" + did_you_mean(name, names),
+         length);
+  }
+  if (found.size() > 1) {
+    std::vector<std::string> q;
+    for (int v : found) q.push_back(m.qualified_name(v));
+    fail(offset, "'" + std::string(name) + "' is a variable of several systems: " + join(q) +
+                     "; name one of them",
+         length);
+  }
+  return found[0];
+}
+
+int CommandRunner::variable(const ast::Ref& ref, uint32_t) {
+  const uint32_t len = ref.system ? ref.system->offset + ref.system->length() + 1 - ref.name.offset
+                                  : ref.name.length();
+  return variable(ref.name.text, ref.system ? ref.system->text : std::string(), ref.name.offset, len);
+}
+
+int CommandRunner::variable(size_t i) {
+  const ast::CommandArg& a = cmd_.args[i];
+  const std::string w = word(i);
+  std::string name = w, system;
+  const auto open = w.find('[');
+  if (open != std::string::npos && w.back() == ']') {
+    name = w.substr(0, open);
+    system = w.substr(open + 1, w.size() - open - 2);
+  }
+  auto ident = [](const std::string& s) {
+    if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+    for (char c : s)
+      if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
+    return true;
+  };
+  if (!ident(name) || (open != std::string::npos && !ident(system)))
+    fail_arg(i, "expected a variable name (x or x[system]), not '" + w + "'");
+  return variable(name, system, a.offset, std::max<uint32_t>(1, a.end - a.offset));
+}
+
+// ---- commands ------------------------------------------------------------
+
+void CommandRunner::execute() {
+  const CommandInfo* info = find_command(cmd_.verb.key);
+  (this->*(info->handler))();
+}
+
+fs::path CommandRunner::find_system_file(const std::string& name, uint32_t offset) {
+  const std::vector<fs::path> dirs = s_.search_path();
+  if (auto found = find_on_path(name, dirs)) return *found;
+  std::vector<std::string> shown;
+  for (const auto& d : dirs) shown.push_back(d.string());
+  fail(offset, "cannot find a system file '" + name + "' (looked for " + name + " and " + name +
+                   ".t in " + join(shown) + ")",
+       static_cast<uint32_t>(name.size()));
+}
+
+void CommandRunner::syst() {
+  need_args(1, 1000);
+  Diagnostics diags;
+  std::vector<CheckedSystemPtr> systems;
+  for (size_t i = 0; i < cmd_.args.size(); ++i) {
+    const std::string name = word(i);
+    const fs::path path = find_system_file(name, cmd_.args[i].offset);
+    std::string why;
+    SourcePtr src = read_source_file(path.string(), why);
+    if (!src) fail_arg(i, why);
+    if (!looks_like_system_file(*src))
+      fail_arg(i, "'" + path.string() + "' holds no system (a system file starts with "
+                                        "CONTINUOUS, DISCRETE or CONNECTING SYSTEM)");
+    auto file = std::make_shared<ast::SystemFile>(parse_system_file(src, diags));
+    for (auto& sys : check_systems(file, diags)) systems.push_back(sys);
+  }
+  if (diags.has_errors()) throw UserError{diags};
+  ModelPtr model = Model::assemble(systems, diags);
+  if (!model) throw UserError{diags};
+  s_.systems_ = std::move(systems);
+  s_.model_ = std::move(model);
+  s_.parameters_.clear();
+  s_.initial_values_.clear();
+  s_.results_.reset();
+  s_.run_state_ = RunState{};
+  s_.last_run_.reset();
+}
+
+void CommandRunner::show_value(int v) {
+  const Model& m = model();
+  const ModelVariable& mv = m.variables()[v];
+  double value = mv.default_value;
+  auto& overrides = mv.parameter ? s_.parameters_ : s_.initial_values_;
+  if (auto it = overrides.find(v); it != overrides.end()) value = it->second;
+  if (!mv.parameter && s_.run_state_.valid && mv.kind != VarKind::State &&
+      mv.kind != VarKind::DiscreteState)
+    value = s_.run_state_.slots[mv.slot];
+  s_.out() << m.display_name(v) << ": " << format_number(value) << '\n';
+}
+
+void CommandRunner::set_values(bool parameters) {
+  const Model& m = model();
+  auto& overrides = parameters ? s_.parameters_ : s_.initial_values_;
+  if (cmd_.args.empty()) {
+    for (size_t v = 0; v < m.variables().size(); ++v) {
+      const ModelVariable& mv = m.variables()[v];
+      const bool wanted = parameters ? mv.parameter
+                                     : mv.kind == VarKind::State || mv.kind == VarKind::DiscreteState;
+      if (wanted) show_value(static_cast<int>(v));
+    }
+    return;
+  }
+  // Check every argument before changing anything.
+  std::vector<std::pair<int, double>> changes;
+  std::vector<int> shows;
+  for (size_t i = 0; i < cmd_.args.size(); ++i) {
+    const ast::CommandArg& a = cmd_.args[i];
+    const int v = a.kind == ast::CommandArg::Kind::Assignment ? variable(*a.target, a.offset)
+                                                               : variable(i);
+    const ModelVariable& mv = m.variables()[v];
+    const std::string name = m.display_name(v);
+    const uint32_t len = std::max<uint32_t>(1, (a.target ? a.target->name.length() : a.end - a.offset));
+    if (parameters && !mv.parameter) {
+      std::string why;
+      if (mv.kind == VarKind::State || mv.kind == VarKind::DiscreteState)
+        why = "'" + name + "' is a state; set its initial value with 'init " + name + ": ...'";
+      else if (mv.kind == VarKind::Input)
+        why = "'" + name + "' is an input connected by a connecting system";
+      else if (mv.kind == VarKind::Time)
+        why = "'" + name + "' is the time variable";
+      else
+        why = "'" + name + "' is computed by the system and cannot be set";
+      fail(a.offset, why, len);
+    }
+    if (!parameters && mv.kind != VarKind::State && mv.kind != VarKind::DiscreteState) {
+      fail(a.offset, "'" + name + "' is " +
+                         (mv.parameter ? std::string("a parameter; set it with 'par ") + name + ": ...'"
+                                       : std::string("not a state; init sets initial values of states")),
+           len);
+    }
+    if (a.kind != ast::CommandArg::Kind::Assignment) {
+      shows.push_back(v);
+      continue;
+    }
+    const double value = value_of(*a.value);
+    if (!std::isfinite(value))
+      fail(a.value->offset, "the value of '" + name + "' must be finite, not " + format_number(value),
+           a.value->end - a.value->offset);
+    changes.emplace_back(v, value);
+  }
+  for (auto [v, value] : changes) overrides[v] = value;
+  for (int v : shows) show_value(v);
+}
+
+void CommandRunner::par() { set_values(true); }
+void CommandRunner::init() { set_values(false); }
+
+std::vector<int> CommandRunner::store_list() {
+  const Model& m = model();
+  std::vector<int> out;
+  if (s_.store_.empty()) {
+    for (size_t v = 0; v < m.variables().size(); ++v) {
+      const VarKind k = m.variables()[v].kind;
+      if (k != VarKind::Parameter && k != VarKind::Time && !m.variables()[v].parameter)
+        out.push_back(static_cast<int>(v));
+    }
+    return out;
+  }
+  for (const std::string& name : s_.store_) {
+    std::string n = name, sys;
+    if (auto open = name.find('['); open != std::string::npos) {
+      n = name.substr(0, open);
+      sys = name.substr(open + 1, name.size() - open - 2);
+    }
+    const int v = variable(n, sys, cmd_.offset, cmd_.verb.length());
+    if (m.variables()[v].kind == VarKind::Time) continue;  // time is always stored
+    out.push_back(v);
+  }
+  return out;
+}
+
+void CommandRunner::store() {
+  if (cmd_.args.empty()) {
+    if (s_.store_.empty()) {
+      s_.out() << "store: every variable (no store list given)\n";
+    } else {
+      s_.out() << "store " << join(s_.store_, " ") << '\n';
+    }
+    return;
+  }
+  std::vector<std::string> names;
+  for (size_t i = 0; i < cmd_.args.size(); ++i) {
+    if (s_.model_) variable(i);  // reject unknown names now when we can
+    names.push_back(word(i));
+  }
+  s_.store_ = names;
+}
+
+void CommandRunner::simu() {
+  const Model& m = model();
+  RunRequest req;
+  if (cmd_.args.empty()) {
+    if (!s_.last_run_)
+      fail(cmd_.offset, "no simulation to repeat; give the interval: simu T0 T1 [DT]",
+           cmd_.verb.length());
+    req = *s_.last_run_;
+  } else if (ast::lower(word(0)) == "cont") {
+    need_args(2, 3);
+    if (!s_.run_state_.valid)
+      fail_arg(0, "nothing to continue; run 'simu T0 T1' first");
+    req.resume = true;
+    req.t0 = s_.run_state_.t;
+    req.t1 = number(1);
+    req.dt = cmd_.args.size() > 2 ? number(2) : (s_.last_run_ ? s_.last_run_->dt : 0);
+    if (!(req.t1 > req.t0))
+      fail_arg(1, "cont goes on to a later time than the last state's " + format_number(req.t0));
+  } else {
+    need_args(2, 3);
+    req.t0 = number(0);
+    req.t1 = number(1);
+    if (cmd_.args.size() > 2) req.dt = number(2);
+    if (!(req.t1 > req.t0)) fail_arg(1, "the final time must be after the start time");
+  }
+  if (!std::isfinite(req.t0) || !std::isfinite(req.t1)) fail(cmd_.offset, "times must be finite");
+  if (req.dt < 0 || !std::isfinite(req.dt))
+    fail_arg(std::min<size_t>(cmd_.args.size() - 1, req.resume ? 2 : 2), "the store interval must be positive");
+  if (req.dt > 0 && (req.t1 - req.t0) / req.dt > 5e7)
+    fail(cmd_.offset, "more than 50 million store points; choose a larger store interval",
+         cmd_.verb.length());
+  const std::vector<int> store = store_list();
+  Simulator sim(m, s_.settings_);
+  s_.interrupt_ = false;
+  Results r = sim.run(s_.run_state_, s_.parameters_, s_.initial_values_, req, store, &s_.interrupt_);
+  if (!req.resume) s_.last_run_ = req;
+  const bool failed = r.failure.has_value();
+  std::optional<Diagnostic> failure = r.failure;
+  s_.results_ = std::move(r);
+  if (failed) {
+    UserError e;
+    Diagnostic d = *failure;
+    d.source = src_;
+    d.offset = cmd_.offset;
+    d.length = cmd_.verb.length();
+    d.message = "simulation failed: " + d.message + " (the results up to there are kept)";
+    e.diagnostics.add(d);
+    throw e;
+  }
+}
+
+void CommandRunner::algor() {
+  if (cmd_.args.empty()) {
+    s_.out() << "algor " << method_name(s_.settings_.method);
+    if (s_.settings_.step > 0) s_.out() << ' ' << format_number(s_.settings_.step);
+    s_.out() << (is_fixed_step(s_.settings_.method)
+                     ? (s_.settings_.step > 0 ? "  (fixed step)" : "  (fixed step: the store interval)")
+                     : (s_.settings_.step > 0 ? "  (variable step, largest step)" : "  (variable step)"))
+             << '\n';
+    return;
+  }
+  need_args(1, 2);
+  const std::string name = word(0);
+  auto m = method_from_name(ast::lower(name));
+  if (!m) {
+    std::vector<std::string> names;
+    for (auto n : method_names()) names.emplace_back(n);
+    fail_arg(0, "unknown method '" + name + "'" + did_you_mean(name, names) + "; methods: " +
+                    join(names, " "));
+  }
+  double h = 0;
+  if (cmd_.args.size() > 1) {
+    h = number(1);
+    if (!(h > 0) || !std::isfinite(h)) fail_arg(1, "the step must be positive");
+  }
+  s_.settings_.method = *m;
+  s_.settings_.step = h;
+}
+
+void CommandRunner::error() {
+  if (cmd_.args.empty()) {
+    s_.out() << "error " << format_number(s_.settings_.rtol) << ' '
+             << format_number(s_.settings_.atol) << "  (relative, absolute)\n";
+    return;
+  }
+  need_args(1, 2);
+  const double rel = number(0);
+  const double abs = cmd_.args.size() > 1 ? number(1) : rel;
+  if (!(rel > 0) || !std::isfinite(rel)) fail_arg(0, "the tolerance must be positive");
+  if (!(abs > 0) || !std::isfinite(abs)) fail_arg(1, "the tolerance must be positive");
+  s_.settings_.rtol = rel;
+  s_.settings_.atol = abs;
+}
+
+namespace {
+
+std::string significant(double x, int digits = 10) {
+  std::ostringstream s;
+  s.precision(digits);
+  s << x;
+  return s.str();
+}
+
+}  // namespace
+
+void CommandRunner::disp() {
+  if (cmd_.args.size() == 1 && ast::lower(word(0)) == "solver") {
+    const Results* r = s_.results();
+    if (!r) fail_arg(0, "no simulation has run yet");
+    std::ostream& o = s_.out();
+    const SolverSettings& st = r->settings;
+    o << "method       " << method_name(st.method)
+      << (is_fixed_step(st.method) ? " (fixed step " + format_number(st.step) + ")" : std::string())
+      << '\n';
+    if (!is_fixed_step(st.method))
+      o << "tolerances   relative " << format_number(st.rtol) << ", absolute "
+        << format_number(st.atol)
+        << (st.step > 0 ? ", largest step " + format_number(st.step) : std::string()) << '\n';
+    o << "interval     " << format_number(r->t_start) << " to " << format_number(r->t_end)
+      << ", reached " << format_number(r->t_reached) << ", " << r->rows() << " points stored\n";
+    o << "steps        " << r->stats.steps << '\n';
+    o << "rhs evals    " << r->rhs_calls << " (solver count " << r->stats.rhs_evals << ")\n";
+    o << "failures     " << r->stats.error_test_failures << " error test, "
+      << r->stats.nonlinear_failures << " convergence\n";
+    o << "last step    " << significant(r->stats.last_step, 6) << '\n';
+    o << "restarts     " << r->stats.restarts << " (events: " << r->events.size() << ")\n";
+    o << "wall time    " << significant(r->wall_seconds * 1e3, 4) << " ms\n";
+    o << "status       " << (r->failure ? "failed: " + r->failure->message : std::string("completed"))
+      << '\n';
+    return;
+  }
+  if (cmd_.args.size() == 1 && ast::lower(word(0)) == "events") {
+    const Results* r = s_.results();
+    if (!r) fail_arg(0, "no simulation has run yet");
+    if (r->events.empty()) s_.out() << "no events\n";
+    for (const EventRecord& e : r->events)
+      s_.out() << "t = " << significant(e.time, 15) << "  " << e.what << '\n';
+    return;
+  }
+  const Model& m = model();
+  std::vector<int> vars;
+  if (cmd_.args.empty()) {
+    for (size_t v = 0; v < m.variables().size(); ++v)
+      if (m.variables()[v].kind != VarKind::Time) vars.push_back(static_cast<int>(v));
+  } else {
+    for (size_t i = 0; i < cmd_.args.size(); ++i) vars.push_back(variable(i));
+  }
+  for (int v : vars) {
+    const ModelVariable& mv = m.variables()[v];
+    double value = mv.default_value;
+    bool known = mv.parameter || mv.kind == VarKind::State || mv.kind == VarKind::DiscreteState;
+    if (mv.parameter) {
+      if (auto it = s_.parameters_.find(v); it != s_.parameters_.end()) value = it->second;
+    } else if (s_.run_state_.valid) {
+      value = s_.run_state_.slots[mv.slot];
+      known = true;
+    } else if (auto it = s_.initial_values_.find(v); it != s_.initial_values_.end()) {
+      value = it->second;
+    }
+    if (!known && mv.kind == VarKind::Time) {
+      known = s_.run_state_.valid;
+      value = s_.run_state_.t;
+    }
+    s_.out() << m.display_name(v) << " = "
+             << (known ? significant(value) : std::string("(not computed yet; run simu)")) << '\n';
+  }
+}
+
+void CommandRunner::export_results() {
+  need_args(1, 100000);
+  const Results* r = s_.results();
+  if (!r) fail(cmd_.offset, "nothing to export: no simulation has run yet", cmd_.verb.length());
+  const std::string file = word(0);
+  std::vector<int> columns;
+  for (size_t i = 1; i < cmd_.args.size(); ++i) {
+    const int v = variable(i);
+    int column = -1;
+    for (size_t c = 0; c < r->variables.size(); ++c)
+      if (r->variables[c] == v) column = static_cast<int>(c);
+    if (column < 0) {
+      if (model().variables()[v].kind == VarKind::Time) continue;  // always the first column
+      fail_arg(i, "'" + model().display_name(v) +
+                      "' was not stored in the last run; add it to the store list and simulate again");
+    }
+    columns.push_back(column);
+  }
+  const fs::path path(file);
+  std::error_code ec;
+  if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
+  std::ofstream out(path, std::ios::binary);
+  if (!out) fail_arg(0, "cannot write '" + file + "'" + (ec ? ": " + ec.message() : std::string()));
+  if (ast::lower(path.extension().string()) == ".d")
+    write_simnon(out, *r, columns);
+  else
+    write_csv(out, *r, columns);
+  out.close();
+  if (!out) fail_arg(0, "cannot write '" + file + "'");
+}
+
+void CommandRunner::list() {
+  need_args(0, 1);
+  if (cmd_.args.empty() || ast::lower(word(0)) == "sorted") {
+    s_.out() << model().sorted_listing();
+    return;
+  }
+  const std::string name = word(0);
+  const fs::path path = find_system_file(name, cmd_.args[0].offset);
+  std::string why;
+  SourcePtr src = read_source_file(path.string(), why);
+  if (!src) fail_arg(0, why);
+  s_.out() << src->text();
+  if (!src->text().empty() && src->text().back() != '\n') s_.out() << '\n';
+}
+
+void CommandRunner::help() {
+  need_args(0, 1);
+  if (cmd_.args.empty()) {
+    for (const CommandInfo& c : command_table())
+      s_.out() << "  " << c.usage << std::string(c.usage.size() < 34 ? 34 - c.usage.size() : 1, ' ')
+               << c.summary << '\n';
+    s_.out() << "  macro NAME [ARG ...] ... end     define a macro; run it by typing its name\n";
+    return;
+  }
+  const std::string name = ast::lower(word(0));
+  if (const CommandInfo* c = find_command(name)) {
+    s_.out() << c->usage << "\n  " << c->summary << '\n';
+    return;
+  }
+  std::vector<std::string> names;
+  for (const CommandInfo& c : command_table()) names.emplace_back(c.name);
+  fail_arg(0, "no command '" + name + "'" + did_you_mean(name, names));
+}
+
+void CommandRunner::stop() {
+  need_args(0, 0);
+  s_.stopped_ = true;
+}
+
+}  // namespace clyde::interp

@@ -1,0 +1,206 @@
+#include "interpreter/compiler.hpp"
+
+#include <bit>
+#include <cassert>
+
+#include "interpreter/builtins.hpp"
+
+namespace clyde::interp {
+
+uint32_t SlotTable::add(double initial, Variability v) {
+  initial_.push_back(initial);
+  variability_.push_back(v);
+  return static_cast<uint32_t>(initial_.size() - 1);
+}
+
+uint32_t SlotTable::constant(double value) {
+  const uint64_t bits = std::bit_cast<uint64_t>(value);
+  auto it = constants_.find(bits);
+  if (it != constants_.end()) return it->second;
+  const uint32_t s = add(value, Variability::Const);
+  constants_.emplace(bits, s);
+  return s;
+}
+
+void Compiler::begin(bool lock_modes) {
+  lock_modes_ = lock_modes;
+  initial_phase_ = false;
+  current_.clear();
+  current_values_.clear();
+}
+
+void Compiler::begin_initial() {
+  lock_modes_ = false;
+  initial_phase_ = true;
+}
+
+Tape Compiler::finish() {
+  Tape t;
+  t.code = std::move(current_);
+  current_.clear();
+  current_values_.clear();
+  return t;
+}
+
+Tape Compiler::take_per_run() {
+  Tape t;
+  t.code = per_run_;
+  return t;
+}
+
+Variability Compiler::variability_of(uint32_t a, uint32_t b, uint32_t c, int arity) {
+  Variability v = slots_.variability(a);
+  if (arity >= 2) v = std::max(v, slots_.variability(b));
+  if (arity >= 3) v = std::max(v, slots_.variability(c));
+  return v;
+}
+
+uint32_t Compiler::emit(Op op, uint32_t a, uint32_t b, uint32_t c, int arity) {
+  if (arity < 2) b = 0;
+  if (arity < 3 && op != Op::Select) c = 0;
+  if (op == Op::Select && slots_.variability(a) == Variability::Const)
+    return slots_.initial(a) != 0 ? b : c;
+  const Variability v = variability_of(a, b, c, arity);
+  if (v == Variability::Const) {
+    const double x = slots_.initial(a);
+    const double y = arity >= 2 ? slots_.initial(b) : 0.0;
+    return slots_.constant(apply(op, x, y));
+  }
+  const bool per_run = initial_phase_ || v == Variability::Run;
+  Op final_op = op;
+  if (!per_run && lock_modes_) {
+    const Op locked = locked_variant(op);
+    if (locked != Op::Count) final_op = locked;
+  }
+  auto& values = per_run ? per_run_values_ : current_values_;
+  auto& code = per_run ? per_run_ : current_;
+  const Key key{final_op, a, b, c};
+  if (auto it = values.find(key); it != values.end()) return it->second;
+
+  const uint32_t dst = slots_.add(0.0, per_run ? Variability::Run : Variability::Dynamic);
+  uint32_t c_field = c;
+  if (is_locked(final_op)) {
+    Mode m{final_op, a, b, n_roots_, final_op == Op::FloorM ? 2 : 1, statement_};
+    n_roots_ += m.n_roots;
+    c_field = static_cast<uint32_t>(modes_.size());
+    modes_.push_back(m);
+  }
+  code.push_back({final_op, dst, a, b, c_field});
+  values.emplace(key, dst);
+  (per_run ? last_per_run_key_ : last_current_key_) = key;
+  return dst;
+}
+
+namespace {
+
+Op binary(ast::BinaryOp op) {
+  switch (op) {
+    case ast::BinaryOp::Add: return Op::Add;
+    case ast::BinaryOp::Sub: return Op::Sub;
+    case ast::BinaryOp::Mul: return Op::Mul;
+    case ast::BinaryOp::Div: return Op::Div;
+    case ast::BinaryOp::Pow: return Op::Pow;
+    case ast::BinaryOp::Lt: return Op::Lt;
+    case ast::BinaryOp::Le: return Op::Le;
+    case ast::BinaryOp::Gt: return Op::Gt;
+    case ast::BinaryOp::Ge: return Op::Ge;
+    case ast::BinaryOp::Eq: return Op::Eq;
+    case ast::BinaryOp::Ne: return Op::Ne;
+    case ast::BinaryOp::And: return Op::And;
+    case ast::BinaryOp::Or: return Op::Or;
+  }
+  return Op::Count;
+}
+
+}  // namespace
+
+uint32_t Compiler::value(const ast::Expr& e) {
+  return std::visit(
+      [&](const auto& n) -> uint32_t {
+        using T = std::decay_t<decltype(n)>;
+        if constexpr (std::is_same_v<T, ast::Number>) {
+          return slots_.constant(n.value);
+        } else if constexpr (std::is_same_v<T, ast::Ref>) {
+          if (!n.system)
+            if (auto c = builtin_constant(n.name.key)) return slots_.constant(*c);
+          return (*resolve_)(n);
+        } else if constexpr (std::is_same_v<T, ast::Unary>) {
+          const uint32_t x = value(*n.operand);
+          switch (n.op) {
+            case ast::UnaryOp::Plus: return x;
+            case ast::UnaryOp::Minus: return emit(Op::Neg, x, 0, 0, 1);
+            case ast::UnaryOp::Not: return emit(Op::Not, x, 0, 0, 1);
+          }
+          return x;
+        } else if constexpr (std::is_same_v<T, ast::Binary>) {
+          const uint32_t l = value(*n.lhs);
+          const uint32_t r = value(*n.rhs);
+          const Op op = binary(n.op);
+          // x^2 is exactly x*x; other powers keep pow()'s rounding.
+          if (op == Op::Pow && slots_.variability(r) == Variability::Const &&
+              slots_.initial(r) == 2.0)
+            return emit(Op::Square, l, 0, 0, 1);
+          return emit(op, l, r);
+        } else if constexpr (std::is_same_v<T, ast::Call>) {
+          const Builtin* f = find_builtin(n.function.key);
+          assert(f && "the checker rejects unknown functions");
+          std::vector<uint32_t> args;
+          for (const auto& a : n.args) args.push_back(value(*a));
+          if (f->max_args == 1) return emit(f->op, args[0], 0, 0, 1);
+          if (f->op == Op::Mod && lock_modes_ &&
+              slots_.variability(args[1]) == Variability::Const && slots_.initial(args[1]) != 0 &&
+              variability_of(args[0], args[1], 0, 2) == Variability::Dynamic) {
+            // mod(a, b) = a - b floor(a/b): written out so that the floor is
+            // a locked mode whose jumps the solver locates.
+            const uint32_t q = emit(Op::Div, args[0], args[1]);
+            const uint32_t fl = emit(Op::Floor, q, 0, 0, 1);
+            return emit(Op::Sub, args[0], emit(Op::Mul, args[1], fl));
+          }
+          uint32_t acc = emit(f->op, args[0], args[1]);
+          for (size_t i = 2; i < args.size(); ++i) acc = emit(f->op, acc, args[i]);
+          return acc;
+        } else {  // ast::Conditional
+          const uint32_t c = value(*n.condition);
+          const uint32_t t = value(*n.then_value);
+          const uint32_t f = value(*n.else_value);
+          if (t == f) return t;
+          return emit(Op::Select, c, t, f, 3);
+        }
+      },
+      e.node);
+}
+
+void Compiler::assign(uint32_t target, const ast::Expr& expr, const Resolve& resolve,
+                      uint32_t statement) {
+  resolve_ = &resolve;
+  statement_ = statement;
+  per_run_start_ = per_run_.size();
+  current_start_ = current_.size();
+  const uint32_t r = value(expr);
+  resolve_ = nullptr;
+  if (r == target) return;  // compiled before (the per-run part is shared)
+
+  const Variability v = slots_.variability(r);
+  if (v == Variability::Const) {
+    // A constant assignment needs no code: the slot starts with its value.
+    slots_.initial(target) = slots_.initial(r);
+    slots_.variability(target) = Variability::Const;
+    return;
+  }
+  const bool per_run = initial_phase_ || v == Variability::Run;
+  auto& code = per_run ? per_run_ : current_;
+  auto& values = per_run ? per_run_values_ : current_values_;
+  const size_t start = per_run ? per_run_start_ : current_start_;
+  slots_.variability(target) = per_run ? Variability::Run : Variability::Dynamic;
+
+  // When the value was computed by this very assignment, write it straight
+  // into the target instead of into a temporary and copying.
+  if (code.size() > start && code.back().dst == r) {
+    values[per_run ? last_per_run_key_ : last_current_key_] = target;
+    code.back().dst = target;
+    return;
+  }
+  code.push_back({Op::Copy, target, r, 0, 0});
+}
+
+}  // namespace clyde::interp

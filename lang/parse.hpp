@@ -1,0 +1,31 @@
+// Entry points of the parser: text in, syntax tree or diagnostics out.
+// The grammar itself (Boost.Spirit X3) lives in the *_grammar.cpp files,
+// each compiled once because X3 is expensive to instantiate.
+#pragma once
+
+#include <cstdint>
+
+#include "lang/ast.hpp"
+#include "lang/diagnostics.hpp"
+
+namespace clyde {
+
+// Parses every system of a file. On a syntax error the parser reports it and
+// resumes at the next line, so one run reports all malformed lines. Systems
+// that parsed completely are returned even when others had errors.
+ast::SystemFile parse_system_file(const SourcePtr& source, Diagnostics& diags);
+
+// Parses command lines: one command per line, blank lines and `"` comments
+// skipped.
+ast::CommandFile parse_command_file(const SourcePtr& source, Diagnostics& diags);
+
+// Parses the whole of [begin, end) of `source` as one expression (for command
+// arguments such as `simu 0 2*pi`). Returns nullptr after reporting an error.
+ast::ExprPtr parse_expression(const SourcePtr& source, uint32_t begin,
+                              uint32_t end, Diagnostics& diags);
+
+// True when `source` looks like a system file (its first significant line
+// starts with CONTINUOUS, DISCRETE or CONNECTING).
+bool looks_like_system_file(const Source& source);
+
+}  // namespace clyde

@@ -1,0 +1,460 @@
+// System files: the statement grammar (one logical line at a time) and the
+// driver that groups lines into systems and recovers from errors line by line.
+#include <optional>
+
+#include "lang/parse.hpp"
+#include "lang/x3_parsers.hpp"
+
+namespace clyde {
+
+namespace detail {
+namespace {
+
+using ast::DeclKind;
+using ast::SystemKind;
+
+// INITIAL / SORT alone: sets raw::SectionMark (its own place included).
+struct section_parser : x3::parser<section_parser> {
+  using attribute_type = raw::SectionMark;
+  static bool const has_attribute = true;
+  template <typename Ctx, typename RCtx, typename Attr>
+  bool parse(It& first, It const& last, Ctx const& ctx, RCtx&, Attr& attr) const {
+    It i = first;
+    x3::skip_over(i, last, ctx);
+    raw::SectionMark m;
+    m.begin = i;
+    if (match_keyword(i, last, "initial")) {
+      m.starts = ast::Section::Initial;
+      m.end = i + 7;
+    } else if (match_keyword(i, last, "sort")) {
+      m.starts = ast::Section::Dynamic;
+      m.end = i + 4;
+    } else {
+      return false;
+    }
+    first = m.end;
+    x3::traits::move_to(m, attr);
+    return true;
+  }
+};
+
+struct header_id : annotate_position {};
+struct system_kind_id;
+struct system_kw_id;
+struct system_name_id : annotate_position {};
+struct end_of_header_id;
+struct end_line_id;
+struct end_of_end_id;
+struct statement_line_id;
+struct statement_id;
+struct declaration_id : annotate_position {};
+struct decl_kind_id;
+struct names_id;
+struct name_id : annotate_position {};
+struct section_mark_id : annotate_position {};
+struct definition_id : annotate_position {};
+struct target_id : annotate_position {};
+struct subscript_id;
+struct close_bracket_id;
+struct def_op_id;
+struct expression_id;  // the expression records its own place
+struct end_of_statement_id;
+
+x3::rule<header_id, raw::Header> const header = "a system header";
+x3::rule<system_kind_id, SystemKind> const system_kind = "CONTINUOUS, DISCRETE or CONNECTING";
+x3::rule<system_kw_id> const system_kw = "'SYSTEM'";
+x3::rule<system_name_id, raw::Name> const system_name = "a system name";
+x3::rule<end_of_header_id> const end_of_header = "end of header";
+x3::rule<end_line_id> const end_line = "'END'";
+x3::rule<end_of_end_id> const end_of_end = "end of END";
+x3::rule<statement_line_id, raw::Statement> const statement_line = "a statement";
+x3::rule<statement_id, raw::Statement> const statement = "a statement";
+x3::rule<declaration_id, raw::Declaration> const declaration = "a declaration";
+x3::rule<decl_kind_id, DeclKind> const decl_kind = "a declaration";
+x3::rule<names_id, std::vector<raw::Name>> const names = "a name";
+x3::rule<name_id, raw::Name> const name = "a name";
+x3::rule<section_mark_id, raw::SectionMark> const section_mark = "INITIAL or SORT";
+x3::rule<definition_id, raw::Definition> const definition = "a statement";
+x3::rule<target_id, raw::Ref> const target = "a name";
+x3::rule<subscript_id, raw::Name> const subscript = "a system name";
+x3::rule<close_bracket_id> const close_bracket = "']'";
+x3::rule<def_op_id, char> const def_op = "'=' or ':'";
+x3::rule<expression_id, raw::Chain> const expression = "an expression";
+x3::rule<end_of_statement_id> const end_of_statement = "end of statement";
+
+auto const header_def = system_kind > system_kw > system_name > end_of_header;
+auto const system_kind_def = (kw("continuous") >> x3::attr(SystemKind::Continuous)) |
+                             (kw("discrete") >> x3::attr(SystemKind::Discrete)) |
+                             (kw("connecting") >> x3::attr(SystemKind::Connecting));
+auto const system_kw_def = kw("system");
+auto const system_name_def = name_parser(false);
+auto const end_of_header_def = x3::eoi;
+auto const end_line_def = kw("end") > end_of_end;
+auto const end_of_end_def = x3::eoi;
+
+auto const statement_line_def = statement > end_of_statement;
+auto const statement_def = declaration | section_mark | definition;
+auto const declaration_def = decl_kind > names;
+auto const decl_kind_def = (kw("input") >> x3::attr(DeclKind::Input)) |
+                           (kw("output") >> x3::attr(DeclKind::Output)) |
+                           (kw("state") >> x3::attr(DeclKind::State)) |
+                           (kw("der") >> x3::attr(DeclKind::Der)) |
+                           (kw("new") >> x3::attr(DeclKind::New)) |
+                           (kw("time") >> x3::attr(DeclKind::Time)) |
+                           (kw("tsamp") >> x3::attr(DeclKind::Tsamp));
+auto const names_def = +name;
+auto const name_def = name_parser(false);
+auto const section_mark_def = section_parser{};
+auto const definition_def = target > def_op > expression;
+auto const target_def = name >> -nested('[', x3::lit('['), subscript);
+auto const subscript_def = x3::expect[system_name] > close_bracket;
+auto const close_bracket_def = x3::lit(']');
+auto const def_op_def = (x3::char_('=') >> !x3::lit('=')) | x3::char_(':');
+auto const expression_def = expression_parser{};
+auto const end_of_statement_def = x3::eoi;
+
+BOOST_SPIRIT_DEFINE(header, system_kind, system_kw, system_name, end_of_header, end_line,
+                    end_of_end, statement_line, statement, declaration, decl_kind, names, name,
+                    section_mark, definition, target, subscript, close_bracket, def_op,
+                    expression, end_of_statement)
+
+// ---- logical lines ---------------------------------------------------------
+
+// A statement: from its first token to the end of the last physical line it
+// covers. It goes on to the next line while a parenthesis or bracket is open
+// or the line ends with an operator, '=', ':', ',', IF, THEN, ELSE or NOT.
+struct Line {
+  It begin;
+  It end;
+};
+
+It line_end(It p, It end) {
+  while (p != end && !is_line_end(*p)) ++p;
+  return p;
+}
+
+It next_line(It eol, It end) {
+  if (eol == end) return end;
+  if (*eol == '\r' && eol + 1 != end && eol[1] == '\n') return eol + 2;
+  return eol + 1;
+}
+
+bool continues(const Token& t) {
+  if (t.kind == Token::Ident) {
+    for (const char* k : {"if", "then", "else", "not", "and", "or"})
+      if (match_keyword(t.begin, t.end, k)) return true;
+    return false;
+  }
+  if (t.kind != Token::Punct) return false;
+  static const std::string_view ops[] = {"+", "-",  "*",  "/",  "^", "**", "<", "<=", ">",
+                                         ">=", "==", "<>", "=", ":", ",",  "(", "["};
+  for (std::string_view op : ops)
+    if (t.text() == op) return true;
+  return false;
+}
+
+struct Scan {
+  int depth = 0;
+  bool open_end = false;  // the last token asks for more
+};
+
+void scan(It p, It end, Scan& s) {
+  for (p = skip_space(p, end, false); p != end; p = skip_space(p, end, false)) {
+    const Token t = token_at(p, end);
+    if (t.kind == Token::Punct && (*p == '(' || *p == '[')) ++s.depth;
+    if (t.kind == Token::Punct && (*p == ')' || *p == ']') && s.depth > 0) --s.depth;
+    s.open_end = continues(t);
+    p = t.end;
+  }
+}
+
+// A line that can only begin a statement of its own (a declaration, END,
+// `name =`, `name:`) is never taken as the continuation of an unfinished one;
+// the unfinished one is then reported where it stops.
+bool starts_statement(It p, It end) {
+  const Token t = token_at(p, end);
+  if (t.kind != Token::Ident) return false;
+  if (is_keyword(t.text())) return is_structural_keyword(t.text());
+  It q = skip_space(t.end, end, false);
+  if (q != end && *q == '[') {
+    while (q != end && *q != ']') ++q;
+    if (q == end) return false;
+    q = skip_space(q + 1, end, false);
+  }
+  const Token u = token_at(q, end);
+  return u.kind == Token::Punct && (u.text() == "=" || u.text() == ":");
+}
+
+std::vector<Line> logical_lines(It text, It end) {
+  std::vector<Line> lines;
+  It p = text;
+  while (p != end) {
+    const It eol = line_end(p, end);
+    const It first = skip_space(p, eol, false);
+    if (first == eol) {
+      p = next_line(eol, end);
+      continue;
+    }
+    Line line{first, eol};
+    Scan s;
+    scan(first, eol, s);
+    p = next_line(eol, end);
+    while ((s.depth > 0 || s.open_end) && p != end) {
+      It q = p, q_eol = line_end(q, end), q_first = skip_space(q, q_eol, false);
+      while (q_first == q_eol && q_eol != end) {
+        q = next_line(q_eol, end);
+        q_eol = line_end(q, end);
+        q_first = skip_space(q, q_eol, false);
+      }
+      if (q_first == q_eol || starts_statement(q_first, q_eol)) break;
+      line.end = q_eol;
+      scan(q_first, q_eol, s);
+      p = next_line(q_eol, end);
+    }
+    lines.push_back(line);
+  }
+  return lines;
+}
+
+// ---- the driver ------------------------------------------------------------
+
+std::string kind_text(SystemKind k) {
+  switch (k) {
+    case SystemKind::Continuous: return "CONTINUOUS SYSTEM";
+    case SystemKind::Discrete: return "DISCRETE SYSTEM";
+    case SystemKind::Connecting: return "CONNECTING SYSTEM";
+  }
+  return "SYSTEM";
+}
+
+class SystemFileParser {
+ public:
+  SystemFileParser(const SourcePtr& source, Diagnostics& diags)
+      : source_(source), diags_(diags), convert_(*source) {
+    out_.source = source;
+  }
+
+  ast::SystemFile run() {
+    const std::string& text = source_->text();
+    const It begin = text.data(), end = begin + text.size();
+    enum class Mode { Outside, Body, Skip } mode = Mode::Outside;
+    for (const Line& line : logical_lines(begin, end)) {
+      const Token first = token_at(line.begin, line.end);
+      const bool is_header = first.kind == Token::Ident &&
+                             (match_keyword(first.begin, first.end, "continuous") ||
+                              match_keyword(first.begin, first.end, "discrete") ||
+                              match_keyword(first.begin, first.end, "connecting"));
+      const bool is_end = first.kind == Token::Ident && match_keyword(first.begin, first.end, "end");
+      if (mode == Mode::Body) {
+        if (keyword_as_target(line)) continue;
+        if (is_end) {
+          close(line);
+          mode = Mode::Outside;
+          continue;
+        }
+        if (is_header) {
+          missing_end(first.begin);
+          mode = open(line) ? Mode::Body : Mode::Skip;
+          continue;
+        }
+        statement(line);
+        continue;
+      }
+      if (mode == Mode::Skip && !is_header) {
+        if (is_end) mode = Mode::Outside;
+        continue;
+      }
+      if (is_header) {
+        mode = open(line) ? Mode::Body : Mode::Skip;
+        continue;
+      }
+      error({first.begin,
+             first.kind == Token::Bad
+                 ? unexpected(first)
+                 : "expected CONTINUOUS SYSTEM, DISCRETE SYSTEM or CONNECTING SYSTEM",
+             length(first)});
+      mode = is_end ? Mode::Outside : Mode::Skip;
+    }
+    if (mode == Mode::Body) {
+      // At the end of the last line that has anything on it.
+      It e = end;
+      while (e != begin && (is_blank(e[-1]) || is_line_end(e[-1]))) --e;
+      missing_end(e);
+    }
+    return std::move(out_);
+  }
+
+ private:
+  struct Open {
+    ast::System system;
+    bool failed = false;
+    bool initial = false;  // between INITIAL and SORT
+  };
+
+  static uint32_t length(const Token& t) {
+    return static_cast<uint32_t>(std::max<ptrdiff_t>(1, t.end - t.begin));
+  }
+
+  void error(const SyntaxError& e) {
+    report(diags_, source_, e);
+    if (current_) current_->failed = true;
+  }
+
+  // Runs `rule` over the whole line. Returns false after reporting, or with
+  // `matched` false when the rule did not even start.
+  template <typename Rule, typename Attr>
+  bool parse(const Rule& rule, const Line& line, Attr& attr, bool& matched) {
+    ParseState state;
+    It i = line.begin;
+    matched = true;
+    try {
+      if (x3::phrase_parse(i, line.end,
+                           x3::with<source_tag>(*source_)[x3::with<state_tag>(state)[rule]],
+                           skipper, attr))
+        return true;
+      matched = false;
+    } catch (const x3::expectation_failure<It>& e) {
+      error(describe_failure(e.which(), e.where(), {*source_, line.end, &state.open}));
+    } catch (const SyntaxError& e) {
+      error(e);
+    }
+    return false;
+  }
+
+  bool open(const Line& line) {
+    current_.reset();
+    raw::Header h;
+    bool matched;
+    if (!parse(header, line, h, matched)) return false;
+    current_.emplace();
+    current_->system.kind = h.kind;
+    current_->system.name = convert_.name(h.name);
+    current_->system.offset = convert_.offset(line.begin);
+    return true;
+  }
+
+  void close(const Line& line) {
+    bool matched;
+    x3::unused_type none;
+    if (!parse(end_line, line, none, matched) && !matched) current_->failed = true;
+    current_->system.end_offset = convert_.offset(line.begin);
+    if (!current_->failed) out_.systems.push_back(std::move(current_->system));
+    current_.reset();
+  }
+
+  void missing_end(It at) {
+    const ast::System& s = current_->system;
+    const int line = source_->locate(s.offset).line;
+    current_.reset();
+    error({at,
+           concat("'END' expected (to close '", kind_text(s.kind), " ", s.name.text, "' at line ",
+                  std::to_string(line), ")"),
+           1});
+  }
+
+  // `new = 1`, `end: 2`: a reserved word where a statement names its target.
+  bool keyword_as_target(const Line& line) {
+    const Token t = token_at(line.begin, line.end);
+    if (t.kind != Token::Ident || !is_keyword(t.text())) return false;
+    const Token u = token_at(skip_space(t.end, line.end, true), line.end);
+    if (u.kind != Token::Punct || !(u.text() == "=" || u.text() == ":" || u.text() == "["))
+      return false;
+    error({t.begin, concat("'", show(t), "' is a keyword and cannot name a variable"), length(t)});
+    return true;
+  }
+
+  void statement(const Line& line) {
+    raw::Statement st;
+    bool matched;
+    if (!parse(statement_line, line, st, matched)) {
+      if (!matched) {
+        const Token t = token_at(line.begin, line.end);
+        error({t.begin,
+               t.kind == Token::Bad ? unexpected(t)
+                                    : concat(unexpected(t), " at the start of a statement"),
+               length(t)});
+      }
+      return;
+    }
+    try {
+      st.apply_visitor(Add{*this});
+    } catch (const SyntaxError& e) {
+      error(e);
+    }
+  }
+
+  struct Add {
+    using result_type = void;
+    SystemFileParser& p;
+    void operator()(const raw::Declaration& d) const {
+      ast::Declaration out;
+      out.kind = d.kind;
+      out.offset = p.convert_.offset(d.begin);
+      if ((d.kind == DeclKind::Time || d.kind == DeclKind::Tsamp) && d.names.size() > 1) {
+        const raw::Name& extra = d.names[1];
+        throw SyntaxError{extra.begin,
+                          concat("'", d.kind == DeclKind::Time ? "TIME" : "TSAMP",
+                                 "' declares exactly one name"),
+                          static_cast<uint32_t>(extra.end - extra.begin)};
+      }
+      for (const raw::Name& n : d.names) out.names.push_back(p.convert_.name(n));
+      p.current_->system.declarations.push_back(std::move(out));
+    }
+    void operator()(const raw::SectionMark& m) const {
+      p.current_->initial = m.starts == ast::Section::Initial;
+      p.current_->system.sections.push_back({m.starts, p.convert_.offset(m.begin)});
+    }
+    void operator()(const raw::Definition& d) const {
+      ast::System& sys = p.current_->system;
+      if (d.op == ':') {
+        if (d.target.system) {
+          throw SyntaxError{d.target.begin,
+                            concat("'", std::string_view(d.target.begin, d.target.end - d.target.begin),
+                                   "' belongs to another system; give its value there as '",
+                                   std::string_view(d.target.name.begin,
+                                                    d.target.name.end - d.target.name.begin),
+                                   ": ...'"),
+                            static_cast<uint32_t>(d.target.end - d.target.begin)};
+        }
+        ast::ValueDef v;
+        v.name = p.convert_.name(d.target.name);
+        v.value = std::move(*p.convert_.expr(d.value));
+        v.offset = p.convert_.offset(d.begin);
+        sys.values.push_back(std::move(v));
+        return;
+      }
+      ast::Assignment a;
+      a.target = p.convert_.ref(d.target);
+      a.value = std::move(*p.convert_.expr(d.value));
+      a.section = p.current_->initial ? ast::Section::Initial : ast::Section::Dynamic;
+      a.offset = p.convert_.offset(d.begin);
+      sys.assignments.push_back(std::move(a));
+    }
+  };
+
+  SourcePtr source_;
+  Diagnostics& diags_;
+  Converter convert_;
+  ast::SystemFile out_;
+  std::optional<Open> current_;
+};
+
+}  // namespace
+}  // namespace detail
+
+ast::SystemFile parse_system_file(const SourcePtr& source, Diagnostics& diags) {
+  return detail::SystemFileParser(source, diags).run();
+}
+
+bool looks_like_system_file(const Source& source) {
+  using namespace detail;
+  const std::string& text = source.text();
+  It p = text.data();
+  const It end = p + text.size();
+  p = skip_space(p, end, true);
+  for (const char* k : {"continuous", "discrete", "connecting"})
+    if (match_keyword(p, end, k)) return true;
+  return false;
+}
+
+}  // namespace clyde

@@ -1,0 +1,11 @@
+" Thesis Fig. 3.11: tau = (0.1, 5.88, 0.98) Nm: tau2 and tau3 balance gravity,
+" so the arm moves as in the case G = 0, tau = (0.1, 0, 0).
+" Writes out/thesis/fig3_11.csv (t, theta1..3, thetadot1..3 every 0.01 s).
+MACRO fig3_11
+thesis_arm 0.5
+par torque1: 0.1
+par torque2: 5.88
+par torque3: 0.98
+simu 0 10 0.01
+export out/thesis/fig3_11.csv
+END

@@ -1,0 +1,9 @@
+" Thesis Fig. 3.8: as Fig. 3.5 with the waist turning at first
+" (thetadot1(0) = 0.1 rad/s).
+" Writes out/thesis/fig3_8.csv (t, theta1..3, thetadot1..3 every 0.01 s).
+MACRO fig3_8
+thesis_arm 0.5
+init thetadot1: 0.1
+simu 0 10 0.01
+export out/thesis/fig3_8.csv
+END

@@ -1,0 +1,57 @@
+# Unit tests (GoogleTest, one executable per folder of the code under test),
+# end-to-end script tests through the clyde binary, benchmarks and fuzzers.
+find_package(GTest REQUIRED)
+add_subdirectory(support)
+include(GoogleTest)
+
+# Each folder's *_test.cpp files form one test executable.
+function(clyde_test_folder folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp
+                                      ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/support/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${folder}_tests ${sources})
+  target_link_libraries(${folder}_tests PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${folder}_tests PRIVATE
+    CLYDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${folder}_tests DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS ${folder})
+endfunction()
+
+clyde_test_folder(lang clyde_lang)
+clyde_test_folder(interp clyde_interp)
+clyde_test_folder(model clyde_test_support)
+clyde_test_folder(thesis clyde_interp clyde_test_support)
+
+# End-to-end: every case in e2e/cases with a golden file runs through the
+# clyde binary.
+add_executable(golden_runner e2e/golden_runner.cpp)
+file(GLOB e2e_goldens CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/e2e/cases/*.golden)
+foreach(golden IN LISTS e2e_goldens)
+  get_filename_component(name ${golden} NAME_WE)
+  add_test(NAME e2e.${name}
+           COMMAND golden_runner $<TARGET_FILE:clyde> ${CMAKE_CURRENT_SOURCE_DIR}/e2e/cases ${name})
+  set_tests_properties(e2e.${name} PROPERTIES LABELS e2e)
+endforeach()
+if(TARGET thesis_tests)
+  target_compile_definitions(thesis_tests PRIVATE CLYDE_BINARY="$<TARGET_FILE:clyde>")
+  add_dependencies(thesis_tests clyde)
+endif()
+
+if(CLYDE_BENCH)
+  find_package(benchmark REQUIRED)
+  add_executable(three_link_bench bench/three_link_bench.cpp)
+  target_link_libraries(three_link_bench PRIVATE clyde_interp clyde_test_support benchmark::benchmark)
+  target_compile_definitions(three_link_bench PRIVATE CLYDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # A short run in the test suite keeps the benchmark working; the figures
+  # come from running it alone.
+  add_test(NAME bench.three_link COMMAND three_link_bench --benchmark_min_time=0.01)
+  set_tests_properties(bench.three_link PROPERTIES LABELS bench)
+endif()
+
+if(CLYDE_FUZZ)
+  add_executable(parse_fuzz fuzz/parse_fuzz.cpp)
+  target_link_libraries(parse_fuzz PRIVATE clyde_interp)
+  target_link_options(parse_fuzz PRIVATE -fsanitize=fuzzer)
+endif()

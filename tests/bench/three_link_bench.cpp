@@ -1,0 +1,136 @@
+// The interpreted three-link arm (the thesis listings ThreeLinkSys, MQValue
+// and ConnectingSys, parsed and compiled to a tape) against the same model
+// hand-coded in C++: time per right-hand-side evaluation, alone and inside
+// CVODE runs with the same settings. Prints the ratios at the end.
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "interpreter/model_ode.hpp"
+#include "interpreter/session.hpp"
+#include "tests/support/three_link.hpp"
+
+namespace {
+
+using namespace clyde;
+
+struct Arm {
+  std::ostringstream out, err;
+  interp::Session session{out, err};
+  interp::RunState state;
+  Arm() {
+    setenv("CLYDE_PATH", CLYDE_SOURCE_DIR "/scripts/thesis", 1);
+    if (!session.run_line("thesis_arm 0.5", "bench", 1)) {
+      std::cerr << err.str();
+      std::abort();
+    }
+    interp::prepare_run(*session.model(), state, session.parameters(), session.initial_values(), 0);
+  }
+};
+
+Arm& arm() {
+  static Arm a;
+  return a;
+}
+
+const double kState[6] = {0.3, -0.7, 0.4, 0.1, -0.2, 0.5};
+
+void BM_RhsInterpreted(benchmark::State& st) {
+  interp::ModelOde ode(*arm().session.model(), arm().state);
+  double ydot[6];
+  for (auto _ : st) {
+    ode.rhs(0.0, kState, ydot);
+    benchmark::DoNotOptimize(ydot);
+  }
+}
+BENCHMARK(BM_RhsInterpreted);
+
+void BM_RhsHandCoded(benchmark::State& st) {
+  const test::ThreeLinkParams p = test::thesis_figures();
+  const double torque[3] = {0, 0, 0};
+  double ydot[6];
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(kState);
+    test::hand_coded_rhs(p, torque, kState, ydot);
+    benchmark::DoNotOptimize(ydot);
+  }
+}
+BENCHMARK(BM_RhsHandCoded);
+
+class HandCodedOde final : public interp::OdeProblem {
+ public:
+  int rhs(double, const double* y, double* ydot) override {
+    ++calls;
+    test::hand_coded_rhs(p_, torque_, y, ydot);
+    return 0;
+  }
+  int roots(double, const double*, double*) override { return 0; }
+  long calls = 0;
+
+ private:
+  test::ThreeLinkParams p_ = test::thesis_figures();
+  double torque_[3] = {0, 0, 0};
+};
+
+// Fig 3.5 from rest for 10 s with CVODE Adams at rtol 1e-8, atol 1e-10.
+template <typename Ode>
+void simulate(benchmark::State& st, Ode& ode) {
+  interp::SolverSettings s;
+  s.method = interp::Method::Adams;
+  s.rtol = 1e-8;
+  s.atol = 1e-10;
+  long evals = 0;
+  for (auto _ : st) {
+    double y[6] = {0, 0, 0, 0, 0, 0};
+    auto integ = interp::Integrator::create(s, ode, 6, 0);
+    integ->start(0, y);
+    double t = 0;
+    for (int k = 1; k <= 1000; ++k) integ->advance(k * 0.01, 10, t, y);
+    evals += integ->stats().rhs_evals;
+    benchmark::DoNotOptimize(y);
+  }
+  st.counters["rhs_per_run"] = static_cast<double>(evals) / static_cast<double>(st.iterations());
+  st.counters["ns_per_rhs"] = benchmark::Counter(
+      static_cast<double>(evals) * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void BM_SimulateInterpreted(benchmark::State& st) {
+  interp::ModelOde ode(*arm().session.model(), arm().state);
+  simulate(st, ode);
+}
+BENCHMARK(BM_SimulateInterpreted)->Unit(benchmark::kMillisecond);
+
+void BM_SimulateHandCoded(benchmark::State& st) {
+  HandCodedOde ode;
+  simulate(st, ode);
+}
+BENCHMARK(BM_SimulateHandCoded)->Unit(benchmark::kMillisecond);
+
+// Collects real time per iteration to print the ratios.
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& r : runs)
+      if (r.run_type == Run::RT_Iteration) times[r.benchmark_name()] = r.GetAdjustedRealTime();
+    ConsoleReporter::ReportRuns(runs);
+  }
+  std::map<std::string, double> times;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  auto ratio = [&](const char* a, const char* b) {
+    if (reporter.times.count(a) && reporter.times.count(b))
+      std::cout << a << " / " << b << " = " << reporter.times[a] / reporter.times[b] << '\n';
+  };
+  ratio("BM_RhsInterpreted", "BM_RhsHandCoded");
+  ratio("BM_SimulateInterpreted", "BM_SimulateHandCoded");
+  benchmark::Shutdown();
+}

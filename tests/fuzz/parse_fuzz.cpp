@@ -1,0 +1,34 @@
+// libFuzzer target: any bytes, read as a system file and as command lines,
+// must produce a syntax tree or diagnostics -- never a crash, a hang or a
+// leak. Systems that check cleanly are also assembled and compiled.
+#include <cstddef>
+#include <cstdint>
+#include <sstream>
+#include <string>
+
+#include "interpreter/checked_system.hpp"
+#include "interpreter/model.hpp"
+#include "lang/parse.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  using namespace clyde;
+  auto src = std::make_shared<const Source>("fuzz.t", std::string(reinterpret_cast<const char*>(data), size));
+  {
+    Diagnostics diags;
+    auto file = std::make_shared<ast::SystemFile>(parse_system_file(src, diags));
+    auto systems = interp::check_systems(file, diags);
+    if (!diags.has_errors() && !systems.empty()) {
+      auto model = interp::Model::assemble(systems, diags);
+      if (model) (void)model->sorted_listing();
+    }
+    std::ostringstream out;
+    print(out, diags);
+  }
+  {
+    Diagnostics diags;
+    ast::CommandFile commands = parse_command_file(src, diags);
+    std::ostringstream out;
+    print(out, diags);
+  }
+  return 0;
+}

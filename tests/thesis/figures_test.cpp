@@ -1,0 +1,124 @@
+// End to end: each chapter-3 figure script runs through the clyde binary and
+// its CSV is compared with the independent reference trajectories
+// (tests/data/reference/ch3, computed with SciPy's DOP853 at rtol 1e-10).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Table {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+};
+
+Table read_csv(const fs::path& p) {
+  Table t;
+  std::ifstream in(p);
+  std::string line;
+  if (std::getline(in, line)) {
+    std::stringstream s(line);
+    std::string cell;
+    while (std::getline(s, cell, ',')) t.header.push_back(cell);
+  }
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::stringstream s(line);
+    std::string cell;
+    while (std::getline(s, cell, ',')) row.push_back(std::stod(cell));
+    t.rows.push_back(row);
+  }
+  return t;
+}
+
+int run_clyde(const fs::path& cwd, const std::vector<std::string>& args) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (chdir(cwd.c_str()) != 0) _exit(127);
+    std::vector<std::string> a = {CLYDE_BINARY};
+    a.insert(a.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (auto& s : a) argv.push_back(s.data());
+    argv.push_back(nullptr);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+struct Case {
+  const char* name;
+  double trusted_until;  // the reference is chaotic beyond this time
+};
+
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
+class Figure : public ::testing::TestWithParam<Case> {};
+
+TEST_P(Figure, MatchesTheIndependentReference) {
+  const Case c = GetParam();
+  const fs::path work = fs::temp_directory_path() / ("clyde-fig-" + std::string(c.name) + "-" +
+                                                     std::to_string(getpid()));
+  fs::create_directories(work);
+  const fs::path script = fs::path(CLYDE_SOURCE_DIR) / "scripts/thesis" / (std::string(c.name) + ".t");
+  ASSERT_EQ(run_clyde(work, {script.string()}), 0);
+  const Table got = read_csv(work / "out/thesis" / (std::string(c.name) + ".csv"));
+  const Table ref = read_csv(fs::path(CLYDE_SOURCE_DIR) / "tests/data/reference/ch3" /
+                             ("ch3_" + std::string(c.name) + ".csv"));
+  ASSERT_EQ(got.header, ref.header);
+  ASSERT_EQ(got.rows.size(), ref.rows.size());
+  double angles = 0, rates = 0;
+  for (size_t i = 0; i < ref.rows.size(); ++i) {
+    ASSERT_NEAR(got.rows[i][0], ref.rows[i][0], 1e-12);
+    if (ref.rows[i][0] > c.trusted_until) break;
+    for (size_t j = 1; j < ref.header.size(); ++j) {
+      double& worst = j <= 3 ? angles : rates;
+      worst = std::max(worst, std::fabs(got.rows[i][j] - ref.rows[i][j]));
+    }
+  }
+  // Over the trusted window the angles agree to 1e-6 rad. The rates spike
+  // where the waist's inertia nearly vanishes (Figs 3.8, 3.12, 3.13); there
+  // the reference itself is good to about 1e-5 rad/s (tightening Clyde's
+  // tolerance further stops changing the difference).
+  EXPECT_LT(angles, 1e-6) << c.name;
+  EXPECT_LT(rates, 2e-5) << c.name;
+  fs::remove_all(work);
+}
+
+INSTANTIATE_TEST_SUITE_P(Chapter3, Figure,
+                         ::testing::Values(Case{"fig3_5", 10}, Case{"fig3_6", 10}, Case{"fig3_7", 10},
+                                           Case{"fig3_8", 6.8}, Case{"fig3_9", 10},
+                                           Case{"fig3_10", 10}, Case{"fig3_11", 10},
+                                           Case{"fig3_12", 2.7}, Case{"fig3_13", 10}),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+TEST(Figure, TheWeightlessCaseMatchesItsReference) {
+  // Fig 3.11's twin: G = 0, tau = (0.1, 0, 0), which Fig 3.11 must equal.
+  const fs::path work = fs::temp_directory_path() / ("clyde-fig-g0-" + std::to_string(getpid()));
+  fs::create_directories(work);
+  setenv("CLYDE_PATH", CLYDE_SOURCE_DIR "/scripts/thesis", 1);
+  ASSERT_EQ(run_clyde(work, {"-e", "thesis_arm 0.5", "-e", "par G: 0", "-e", "par torque1: 0.1",
+                             "-e", "simu 0 10 0.01", "-e", "export g0.csv"}),
+            0);
+  unsetenv("CLYDE_PATH");
+  const Table got = read_csv(work / "g0.csv");
+  const Table ref = read_csv(fs::path(CLYDE_SOURCE_DIR) / "tests/data/reference/ch3/ch3_fig3_11_refG0.csv");
+  ASSERT_EQ(got.rows.size(), ref.rows.size());
+  for (size_t i = 0; i < ref.rows.size(); ++i)
+    for (size_t j = 1; j < ref.header.size(); ++j) ASSERT_NEAR(got.rows[i][j], ref.rows[i][j], 1e-6);
+  fs::remove_all(work);
+}
+
+}  // namespace
