@@ -251,8 +251,10 @@ void CommandRunner::syst() {
     auto file = std::make_shared<ast::SystemFile>(parse_system_file(src, diags));
     for (auto& sys : check_systems(file, diags)) systems.push_back(sys);
   }
+  diags.sort_by_place();
   if (diags.has_errors()) throw UserError{diags};
   ModelPtr model = Model::assemble(systems, diags);
+  diags.sort_by_place();
   if (!model) throw UserError{diags};
   s_.systems_ = std::move(systems);
   s_.model_ = std::move(model);

@@ -7,6 +7,8 @@
 
 namespace clyde::interp {
 
+void fuse_sin_cos(std::vector<Instr>& code);
+
 uint32_t SlotTable::add(double initial, Variability v) {
   initial_.push_back(initial);
   variability_.push_back(v);
@@ -36,6 +38,7 @@ void Compiler::begin_initial() {
 
 Tape Compiler::finish() {
   Tape t;
+  fuse_sin_cos(current_);
   t.code = std::move(current_);
   current_.clear();
   current_values_.clear();
@@ -60,6 +63,31 @@ uint32_t Compiler::emit(Op op, uint32_t a, uint32_t b, uint32_t c, int arity) {
   if (arity < 3 && op != Op::Select) c = 0;
   if (op == Op::Select && slots_.variability(a) == Variability::Const)
     return slots_.initial(a) != 0 ? b : c;
+  // Exact identities (x*1, x+0, ...) and x*0 = 0: symbolic dynamics is full
+  // of zero entries (M12 = 0), and a product with a zero constant stays zero
+  // whatever the other factor.
+  auto is = [&](uint32_t slot, double v) {
+    return slots_.variability(slot) == Variability::Const && slots_.initial(slot) == v;
+  };
+  switch (op) {
+    case Op::Mul:
+      if (is(a, 0) || is(b, 0)) return slots_.constant(0.0);
+      if (is(a, 1)) return b;
+      if (is(b, 1)) return a;
+      break;
+    case Op::Add:
+      if (is(a, 0)) return b;
+      if (is(b, 0)) return a;
+      break;
+    case Op::Sub:
+      if (is(b, 0)) return a;
+      if (is(a, 0)) return emit(Op::Neg, b, 0, 0, 1);
+      break;
+    case Op::Div:
+      if (is(b, 1)) return a;
+      break;
+    default: break;
+  }
   const Variability v = variability_of(a, b, c, arity);
   if (v == Variability::Const) {
     const double x = slots_.initial(a);
@@ -133,6 +161,8 @@ uint32_t Compiler::value(const ast::Expr& e) {
           }
           return x;
         } else if constexpr (std::is_same_v<T, ast::Binary>) {
+          if (n.op == ast::BinaryOp::Mul || n.op == ast::BinaryOp::Add || n.op == ast::BinaryOp::Sub)
+            return chain(e);
           const uint32_t l = value(*n.lhs);
           const uint32_t r = value(*n.rhs);
           const Op op = binary(n.op);
@@ -168,6 +198,82 @@ uint32_t Compiler::value(const ast::Expr& e) {
         }
       },
       e.node);
+}
+
+namespace {
+
+// The operands of a chain of products (a*b*c) or of sums and differences
+// (a - b + c), with the sign of each term.
+void flatten(const ast::Expr& e, bool product, bool negative,
+             std::vector<std::pair<const ast::Expr*, bool>>& out) {
+  if (const auto* b = std::get_if<ast::Binary>(&e.node)) {
+    if (product && b->op == ast::BinaryOp::Mul) {
+      flatten(*b->lhs, true, false, out);
+      flatten(*b->rhs, true, false, out);
+      return;
+    }
+    if (!product && (b->op == ast::BinaryOp::Add || b->op == ast::BinaryOp::Sub)) {
+      flatten(*b->lhs, false, negative, out);
+      flatten(*b->rhs, false, b->op == ast::BinaryOp::Sub ? !negative : negative, out);
+      return;
+    }
+  }
+  out.emplace_back(&e, negative);
+}
+
+}  // namespace
+
+// A product or sum whose operands are partly run-time constants is
+// regrouped so that the constants combine once per run (4*cos(q)*m3*l2*l3
+// becomes cos(q) * (4*m3*l2*l3)); this changes only rounding.
+uint32_t Compiler::chain(const ast::Expr& e) {
+  const auto& bin = std::get<ast::Binary>(e.node);
+  const bool product = bin.op == ast::BinaryOp::Mul;
+  std::vector<std::pair<const ast::Expr*, bool>> items;
+  flatten(e, product, false, items);
+  std::vector<std::pair<uint32_t, bool>> constant, dynamic, all;
+  for (const auto& [expr, negative] : items) {
+    const uint32_t v = value(*expr);
+    all.emplace_back(v, negative);
+    (slots_.variability(v) == Variability::Dynamic ? dynamic : constant).emplace_back(v, negative);
+  }
+  const Op join = product ? Op::Mul : Op::Add;
+  // Folds a list left to right as the source would.
+  auto fold = [&](const std::vector<std::pair<uint32_t, bool>>& list) {
+    uint32_t acc = list[0].first;
+    if (list[0].second) acc = emit(Op::Neg, acc, 0, 0, 1);
+    for (size_t i = 1; i < list.size(); ++i)
+      acc = emit(list[i].second ? Op::Sub : join, acc, list[i].first);
+    return acc;
+  };
+  if (constant.size() < 2 || dynamic.empty()) return fold(all);
+  const uint32_t d = fold(dynamic);
+  const uint32_t k = fold(constant);
+  return emit(join, d, k);
+}
+
+// Where a tape takes both the sine and the cosine of one value, a single
+// sincos call computes them.
+void fuse_sin_cos(std::vector<Instr>& code) {
+  std::map<uint32_t, size_t> sin_at, cos_at;
+  for (size_t i = 0; i < code.size(); ++i) {
+    if (code[i].op == Op::Sin) sin_at.emplace(code[i].a, i);
+    if (code[i].op == Op::Cos) cos_at.emplace(code[i].a, i);
+  }
+  std::vector<char> removed(code.size(), 0);
+  for (const auto& [operand, si] : sin_at) {
+    auto it = cos_at.find(operand);
+    if (it == cos_at.end()) continue;
+    const size_t ci = it->second;
+    const size_t first = std::min(si, ci);
+    const Instr fused{Op::SinCos, code[si].dst, operand, 0, code[ci].dst};
+    removed[std::max(si, ci)] = 1;
+    code[first] = fused;
+  }
+  size_t k = 0;
+  for (size_t i = 0; i < code.size(); ++i)
+    if (!removed[i]) code[k++] = code[i];
+  code.resize(k);
 }
 
 void Compiler::assign(uint32_t target, const ast::Expr& expr, const Resolve& resolve,

@@ -210,9 +210,10 @@ class ModelBuilder {
 
   // The variable `ref` names from a connecting system (x[sys]); reports and
   // returns -1 when there is none.
-  int resolve_qualified(const CheckedSystem& from, const ast::Ref& ref) {
+  int resolve_qualified(const CheckedSystem& from, const ast::Ref& ref, bool report = true) {
     const ast::Name& sn = *ref.system;
     const int s = m_->find_system(sn.key);
+    if (!report) return s < 0 || sys(s).kind == ast::SystemKind::Connecting ? -1 : m_->find_variable(ref.name.key, s);
     if (s < 0) {
       auto& e = diags_.error(from.source, sn.offset,
                              "no system named '" + sn.text + "'" + did_you_mean(sn.text, system_names()),
@@ -267,8 +268,36 @@ class ModelBuilder {
         }
         connection_of_[v] = {s, a};
         mv.connected = true;
-        add_statement(s, a, v, false);
+        pending_connections_.push_back({s, a, v});
       }
+    }
+    alias_plain_connections();
+  }
+
+  // A connection that only copies a variable (theta1[MQValue] =
+  // theta1[ThreeLinkSys]) makes the input share the variable's slot, so it
+  // costs nothing at run time. A ring of such copies is left as statements,
+  // for the sorter to report as an algebraic loop.
+  void alias_plain_connections() {
+    std::unordered_map<int, int> source_of;  // input variable -> variable it copies
+    for (const PendingConnection& c : pending_connections_) {
+      const auto* ref = std::get_if<ast::Ref>(&c.ast->value.node);
+      if (!ref) continue;
+      const int src = ref->system ? resolve_qualified(sys(c.system), *ref, false)
+                                  : (sys(c.system).find(ref->name.key) < 0
+                                         ? -1
+                                         : m_->system_vars_[c.system][sys(c.system).find(ref->name.key)]);
+      if (src >= 0) source_of[c.input] = src;
+    }
+    for (const PendingConnection& c : pending_connections_) {
+      int v = c.input;
+      size_t steps = 0;
+      while (source_of.count(v) && steps++ <= source_of.size()) v = source_of.at(v);
+      if (source_of.count(c.input) && !source_of.count(v)) {
+        m_->variables_[c.input].slot = m_->variables_[v].slot;
+        continue;
+      }
+      add_statement(c.system, c.ast, c.input, false);
     }
   }
 
@@ -431,6 +460,12 @@ class ModelBuilder {
   SlotTable slots_;
   std::unordered_map<size_t, int> discrete_index_;
   std::unordered_map<int, std::pair<int, const ast::Assignment*>> connection_of_;
+  struct PendingConnection {
+    int system;
+    const ast::Assignment* ast;
+    int input;
+  };
+  std::vector<PendingConnection> pending_connections_;
   std::vector<std::vector<uint32_t>> reads_;
   std::vector<int> initial_order_;
 };

@@ -22,6 +22,8 @@ enum class Op : uint8_t {
   Lt, Le, Gt, Ge, Eq, Ne, And, Or, Not,
   // dst = a != 0 ? b : c
   Select,
+  // dst = sin(a), c = cos(a): one call where a tape needs both
+  SinCos,
   // Discontinuous operations whose branch is locked between solver events
   // (mode index in c, see Tape): the solver locates where they switch by
   // root finding instead of stepping over the switch.

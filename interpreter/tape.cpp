@@ -51,6 +51,7 @@ inline void execute(const Tape& tape, double* s, const double* modes_in, double*
       case Op::Or: s[in.dst] = truth(a != 0 || s[in.b] != 0); break;
       case Op::Not: s[in.dst] = truth(a == 0); break;
       case Op::Select: s[in.dst] = a != 0 ? s[in.b] : s[in.c]; break;
+      case Op::SinCos: ::sincos(a, &s[in.dst], &s[in.c]); break;
       default: {
         // Locked operations: the mode holds the branch.
         double m;
@@ -140,6 +141,7 @@ std::string disassemble(const Tape& tape) {
       case Op::Sign: case Op::Floor: case Op::Not:
         break;
       case Op::Select: out << " s" << in.b << " s" << in.c; break;
+      case Op::SinCos: out << " (cos to s" << in.c << ")"; break;
       case Op::AbsM: case Op::SignM: case Op::FloorM: out << " m" << in.c; break;
       default:
         out << " s" << in.b;

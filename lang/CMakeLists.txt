@@ -10,4 +10,6 @@ add_library(clyde_lang
   command_grammar.cpp
 )
 target_include_directories(clyde_lang PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(clyde_lang PUBLIC Boost::headers)
+# Threads: deeply nested input is parsed on a thread with a large stack.
+find_package(Threads REQUIRED)
+target_link_libraries(clyde_lang PUBLIC Boost::headers PRIVATE Threads::Threads)

@@ -47,7 +47,8 @@ struct quoted_parser : x3::parser<quoted_parser> {
     a.kind = Kind::Quoted;
     It j = first + 1;
     for (;;) {
-      if (j == last || is_line_end(*j)) throw SyntaxError{first, "unterminated string (missing ')", 1};
+      if (j == last || is_line_end(*j))
+        throw SyntaxError{first, "unterminated string (missing ')", 1};
       if (*j == '\'') {
         if (j + 1 != last && j[1] == '\'') {
           a.text += '\'';
@@ -86,7 +87,7 @@ x3::rule<argument_id, raw::CommandArg> const argument = "an argument";
 x3::rule<assignment_id, raw::CommandArg> const assignment = "an assignment";
 x3::rule<target_id, raw::Ref> const target = "a name";
 x3::rule<target_name_id, raw::Name> const target_name = "a name";
-x3::rule<value_id, raw::Chain> const value = "a value";
+x3::rule<value_id, raw::Operand> const value = "a value";
 x3::rule<blanks_id> const blanks = "blanks";
 x3::rule<gap_id> const gap = "a blank";
 x3::rule<end_of_command_id> const end_of_command = "end of command";
@@ -130,8 +131,9 @@ bool parse_command(const SourcePtr& source, It begin, It end, ast::Command& out,
                    cmd)) {
       const Token t = token_at(begin, end);
       throw SyntaxError{begin,
-                        t.kind == Token::Bad ? unexpected(t)
-                                             : concat("expected a command name, found '", show(t), "'"),
+                        t.kind == Token::Bad
+                            ? unexpected(t)
+                            : concat("expected a command name, found '", show(t), "'"),
                         static_cast<uint32_t>(std::max<ptrdiff_t>(1, t.end - t.begin))};
     }
     out.verb = convert.name(cmd.verb);
@@ -166,7 +168,9 @@ bool parse_command(const SourcePtr& source, It begin, It end, ast::Command& out,
 
 }  // namespace
 
-ast::CommandFile parse_command_file(const SourcePtr& source, Diagnostics& diags) {
+namespace {
+
+ast::CommandFile parse_commands(const SourcePtr& source, Diagnostics& diags) {
   ast::CommandFile file;
   file.source = source;
   const std::string& text = source->text();
@@ -185,6 +189,17 @@ ast::CommandFile parse_command_file(const SourcePtr& source, Diagnostics& diags)
     if (p != end && *p == '\r' && p + 1 != end && p[1] == '\n') ++p;
     if (p != end) ++p;
   }
+  return file;
+}
+
+}  // namespace
+
+ast::CommandFile parse_command_file(const SourcePtr& source, Diagnostics& diags) {
+  const std::string& text = source->text();
+  if (!detail::may_nest_deeply(text.data(), text.data() + text.size()))
+    return parse_commands(source, diags);
+  ast::CommandFile file;
+  detail::run_on_large_stack([&] { file = parse_commands(source, diags); });
   return file;
 }
 

@@ -23,6 +23,23 @@ void Diagnostics::append(const Diagnostics& other) {
   all_.insert(all_.end(), other.all_.begin(), other.all_.end());
 }
 
+void Diagnostics::sort_by_place() {
+  // Files keep the order in which they first appear.
+  std::vector<const Source*> files;
+  auto rank = [&](const Diagnostic& d) {
+    const Source* f = d.source.get();
+    auto it = std::find(files.begin(), files.end(), f);
+    if (it != files.end()) return static_cast<size_t>(it - files.begin());
+    files.push_back(f);
+    return files.size() - 1;
+  };
+  for (const Diagnostic& d : all_) rank(d);
+  std::stable_sort(all_.begin(), all_.end(), [&](const Diagnostic& a, const Diagnostic& b) {
+    const size_t ra = rank(a), rb = rank(b);
+    return ra != rb ? ra < rb : a.offset < b.offset;
+  });
+}
+
 bool Diagnostics::has_errors() const {
   return std::any_of(all_.begin(), all_.end(), [](const Diagnostic& d) {
     return d.severity == Severity::Error;

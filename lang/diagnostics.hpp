@@ -37,6 +37,9 @@ class Diagnostics {
   size_t size() const { return all_.size(); }
   const std::vector<Diagnostic>& all() const { return all_; }
   void clear() { all_.clear(); }
+  // Orders the diagnostics by file and position (stable), so that a file's
+  // errors read from top to bottom whichever check found them.
+  void sort_by_place();
 
  private:
   std::vector<Diagnostic> all_;

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <exception>
+
+#include <pthread.h>
 
 #include "lang/ast.hpp"
 
@@ -165,13 +168,77 @@ std::string keyword_as_name(const Token& t, std::string_view what) {
   return m;
 }
 
+bool may_nest_deeply(It p, It end) {
+  // Parser recursion grows with open parentheses and brackets and with IFs
+  // (nested through ELSE IF without parentheses). Unary operators and
+  // operator chains are parsed in loops.
+  constexpr int kInlineLevels = 16;
+  int depth = 0, ifs = 0;
+  while (p != end) {
+    const char c = *p;
+    if (is_ident_start(c)) {
+      It q = p;
+      while (q != end && is_ident_char(*q)) ++q;
+      if (q - p == 2 && match_keyword(p, q, "if") && depth + ++ifs > kInlineLevels) return true;
+      p = q;
+      continue;
+    }
+    if (c == '(' || c == '[') {
+      if (++depth + ifs > kInlineLevels) return true;
+    } else if ((c == ')' || c == ']') && depth > 0) {
+      --depth;
+    }
+    ++p;
+  }
+  return false;
+}
+
+namespace {
+
+struct StackJob {
+  const std::function<void()>* f;
+  std::exception_ptr error;
+};
+
+void* run_job(void* arg) {
+  auto* job = static_cast<StackJob*>(arg);
+  try {
+    (*job->f)();
+  } catch (...) {
+    job->error = std::current_exception();
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+void run_on_large_stack(const std::function<void()>& f) {
+  StackJob job{&f, nullptr};
+  pthread_attr_t attr;
+  pthread_t thread;
+  bool started = false;
+  if (pthread_attr_init(&attr) == 0) {
+    started = pthread_attr_setstacksize(&attr, size_t{64} << 20) == 0 &&
+              pthread_create(&thread, &attr, run_job, &job) == 0;
+    pthread_attr_destroy(&attr);
+  }
+  if (!started) {
+    f();
+    return;
+  }
+  pthread_join(thread, nullptr);
+  if (job.error) std::rethrow_exception(job.error);
+}
+
 void report(Diagnostics& diags, const SourcePtr& source, const SyntaxError& e) {
   diags.error(source, static_cast<uint32_t>(e.at - source->text().data()), e.message, e.length);
 }
 
 SyntaxError too_deep(It at) {
-  return {at, concat("expression nested too deeply (more than ", std::to_string(kMaxNesting), " levels)"),
-          1};
+  return {
+      at,
+      concat("expression nested too deeply (more than ", std::to_string(kMaxNesting), " levels)"),
+      1};
 }
 
 SyntaxError describe_failure(std::string_view which, It where, const FailureContext& fc) {
@@ -179,8 +246,8 @@ SyntaxError describe_failure(std::string_view which, It where, const FailureCont
   It caret = skip_space(where, fc.last, true);
   Token tok = token_at(caret, fc.last);
   if (tok.kind == Token::End) caret = where;
-  const auto length =
-      static_cast<uint32_t>(tok.kind == Token::End ? 1 : std::max<ptrdiff_t>(1, tok.end - tok.begin));
+  const auto length = static_cast<uint32_t>(
+      tok.kind == Token::End ? 1 : std::max<ptrdiff_t>(1, tok.end - tok.begin));
   auto error = [&](std::string message) { return SyntaxError{caret, std::move(message), length}; };
 
   if (tok.kind == Token::Bad) return {caret, unexpected(tok), 1};

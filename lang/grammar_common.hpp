@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -100,6 +101,15 @@ SyntaxError describe_failure(std::string_view which, It where, const FailureCont
 std::string unexpected(const Token& t);
 // The keyword message when t is a structural keyword, else empty.
 std::string keyword_as_name(const Token& t, std::string_view what = "a variable");
+
+// X3 recurses through every precedence level for each parenthesis or IF:
+// 200 levels take about 1 MB of stack, 6 MB under AddressSanitizer. Text
+// that may nest deeper than a few levels is parsed on a thread of its own
+// with a large stack, so the caller's stack never decides what parses.
+bool may_nest_deeply(It begin, It end);
+// Runs f on a thread with a 64 MB stack (inline if no thread can be made);
+// rethrows what f throws.
+void run_on_large_stack(const std::function<void()>& f);
 
 // Adds `e` to `diags` as an error in `source`.
 void report(Diagnostics& diags, const SourcePtr& source, const SyntaxError& e);

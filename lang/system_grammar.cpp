@@ -79,7 +79,7 @@ x3::rule<target_id, raw::Ref> const target = "a name";
 x3::rule<subscript_id, raw::Name> const subscript = "a system name";
 x3::rule<close_bracket_id> const close_bracket = "']'";
 x3::rule<def_op_id, char> const def_op = "'=' or ':'";
-x3::rule<expression_id, raw::Chain> const expression = "an expression";
+x3::rule<expression_id, raw::Operand> const expression = "an expression";
 x3::rule<end_of_statement_id> const end_of_statement = "end of statement";
 
 auto const header_def = system_kind > system_kw > system_name > end_of_header;
@@ -244,7 +244,8 @@ class SystemFileParser {
                              (match_keyword(first.begin, first.end, "continuous") ||
                               match_keyword(first.begin, first.end, "discrete") ||
                               match_keyword(first.begin, first.end, "connecting"));
-      const bool is_end = first.kind == Token::Ident && match_keyword(first.begin, first.end, "end");
+      const bool is_end =
+          first.kind == Token::Ident && match_keyword(first.begin, first.end, "end");
       if (mode == Mode::Body) {
         if (keyword_as_target(line)) continue;
         if (is_end) {
@@ -369,10 +370,13 @@ class SystemFileParser {
     if (!parse(statement_line, line, st, matched)) {
       if (!matched) {
         const Token t = token_at(line.begin, line.end);
-        error({t.begin,
-               t.kind == Token::Bad ? unexpected(t)
-                                    : concat(unexpected(t), " at the start of a statement"),
-               length(t)});
+        std::string m = t.kind == Token::Bad
+                            ? unexpected(t)
+                            : concat(unexpected(t), " at the start of a statement");
+        // `+ b` under `x = a`: the user meant to continue the line above.
+        if (t.kind == Token::Punct && continues(t) && t.text() != "(" && t.text() != "[")
+          m += " (to continue the line above, end it with the operator)";
+        error({t.begin, std::move(m), length(t)});
       }
       return;
     }
@@ -408,13 +412,13 @@ class SystemFileParser {
       ast::System& sys = p.current_->system;
       if (d.op == ':') {
         if (d.target.system) {
-          throw SyntaxError{d.target.begin,
-                            concat("'", std::string_view(d.target.begin, d.target.end - d.target.begin),
-                                   "' belongs to another system; give its value there as '",
-                                   std::string_view(d.target.name.begin,
-                                                    d.target.name.end - d.target.name.begin),
-                                   ": ...'"),
-                            static_cast<uint32_t>(d.target.end - d.target.begin)};
+          throw SyntaxError{
+              d.target.begin,
+              concat("'", std::string_view(d.target.begin, d.target.end - d.target.begin),
+                     "' belongs to another system; give its value there as '",
+                     std::string_view(d.target.name.begin, d.target.name.end - d.target.name.begin),
+                     ": ...'"),
+              static_cast<uint32_t>(d.target.end - d.target.begin)};
         }
         ast::ValueDef v;
         v.name = p.convert_.name(d.target.name);
@@ -443,7 +447,13 @@ class SystemFileParser {
 }  // namespace detail
 
 ast::SystemFile parse_system_file(const SourcePtr& source, Diagnostics& diags) {
-  return detail::SystemFileParser(source, diags).run();
+  using namespace detail;
+  const std::string& text = source->text();
+  if (!may_nest_deeply(text.data(), text.data() + text.size()))
+    return SystemFileParser(source, diags).run();
+  ast::SystemFile file;
+  run_on_large_stack([&] { file = SystemFileParser(source, diags).run(); });
+  return file;
 }
 
 bool looks_like_system_file(const Source& source) {

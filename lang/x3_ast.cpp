@@ -33,7 +33,8 @@ bool overflows(It p, It end) {
     for (; p != end && is_digit(*p); ++p) exponent = std::min(exponent * 10 + (*p - '0'), 1000000L);
     if (negative) exponent = -exponent;
   }
-  const long magnitude = before_point > 0 ? before_point - 1 + exponent : exponent - leading_zeros - 1;
+  const long magnitude =
+      before_point > 0 ? before_point - 1 + exponent : exponent - leading_zeros - 1;
   return magnitude > 0;
 }
 
@@ -50,7 +51,7 @@ ast::Ref Converter::ref(const raw::Ref& r) const {
   return out;
 }
 
-ast::ExprPtr Converter::expr(const raw::Chain& c) { return chain(c).expr; }
+ast::ExprPtr Converter::expr(const raw::Operand& o) { return operand(o).expr; }
 
 Converter::Built Converter::number(const raw::Number& n) const {
   double value = 0;
@@ -60,8 +61,8 @@ Converter::Built Converter::number(const raw::Number& n) const {
     if (overflows(n.begin, n.end)) throw SyntaxError{n.begin, "number out of range", length};
     value = 0;
   } else if (ec != std::errc() || ptr != n.end) {
-    throw SyntaxError{n.begin, concat("malformed number '", show({Token::Number, n.begin, n.end}), "'"),
-                      length};
+    throw SyntaxError{
+        n.begin, concat("malformed number '", show({Token::Number, n.begin, n.end}), "'"), length};
   }
   auto e = std::make_unique<ast::Expr>();
   e->offset = offset(n.begin);
@@ -117,8 +118,8 @@ struct Converter::Visit {
     ast::Call out;
     out.function = c.name(call.function);
     int depth = 0;
-    for (const raw::Chain& a : call.args) {
-      Built b = c.chain(a);
+    for (const raw::Operand& a : call.args) {
+      Built b = c.operand(a);
       depth = std::max(depth, b.depth);
       out.args.push_back(std::move(b.expr));
     }
@@ -130,7 +131,8 @@ struct Converter::Visit {
   }
   Built operator()(const x3::forward_ast<raw::Conditional>& f) const {
     const raw::Conditional& cond = f.get();
-    Built a = c.chain(cond.condition), b = c.chain(cond.then_value), d = c.chain(cond.else_value);
+    Built a = c.operand(cond.condition), b = c.operand(cond.then_value),
+          d = c.operand(cond.else_value);
     const int depth = std::max({a.depth, b.depth, d.depth}) + 1;
     auto e = std::make_unique<ast::Expr>();
     e->offset = c.offset(cond.begin);
@@ -158,7 +160,7 @@ Converter::Built Converter::chain(const raw::Chain& c) {
     for (const raw::Operation& op : c.rest)
       acc = binary(op.op, std::move(acc), operand(op.operand), c.begin);
   }
-  // A parenthesized chain spans its parentheses.
+  // A parenthesized expression spans its parentheses.
   if (c.begin) {
     acc.expr->offset = offset(c.begin);
     acc.expr->end = offset(c.end);

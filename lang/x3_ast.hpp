@@ -1,7 +1,9 @@
 // The parser's own syntax tree, shaped for Spirit X3's attribute rules: an
 // operand and a flat chain of (operator, operand) per precedence level, as in
-// X3's calc examples. Nodes hold pointers into the source text; x3_ast.cpp
-// turns the tree into the ast:: tree (associativity, offsets, depth limit).
+// X3's calc examples. A level that holds a single operand passes it on
+// unwrapped, so `x` costs no chains. Nodes hold pointers into the source
+// text; x3_ast.cpp turns the tree into the ast:: tree (associativity,
+// offsets, depth limit).
 #pragma once
 
 #include <utility>
@@ -50,7 +52,8 @@ struct Operation {
 };
 
 // first op1 operand1 op2 operand2 ...; one precedence level. A chain of
-// powers holds Prefix operands: `2^-x^2` is 2 ^ (-(x ^ 2)).
+// powers holds Prefix operands: `2^-x^2` is 2 ^ (-(x ^ 2)). A parenthesized
+// expression is a chain without operators spanning the parentheses.
 struct Chain : Pos {
   Operand first;
   std::vector<Operation> rest;
@@ -65,11 +68,11 @@ struct Prefix : Pos {
 
 struct Call : Pos {
   Name function;
-  std::vector<Chain> args;
+  std::vector<Operand> args;
 };
 
 struct Conditional : Pos {
-  Chain condition, then_value, else_value;
+  Operand condition, then_value, else_value;
 };
 
 // ---- system files ----
@@ -92,7 +95,7 @@ struct SectionMark : Pos {
 struct Definition : Pos {
   Ref target;
   char op = '=';
-  Chain value;
+  Operand value;
 };
 
 using Statement = x3::variant<Declaration, SectionMark, Definition>;
@@ -105,7 +108,7 @@ struct CommandArg : Pos {
   ast::CommandArg::Kind kind = ast::CommandArg::Kind::Assignment;
   std::string text;
   Ref target;
-  Chain value;
+  Operand value;
 };
 
 struct Command : Pos {
@@ -117,7 +120,6 @@ struct Command : Pos {
 
 BOOST_FUSION_ADAPT_STRUCT(clyde::raw::Ref, name, system)
 BOOST_FUSION_ADAPT_STRUCT(clyde::raw::Operation, op, operand)
-BOOST_FUSION_ADAPT_STRUCT(clyde::raw::Chain, first, rest)
 BOOST_FUSION_ADAPT_STRUCT(clyde::raw::Call, function, args)
 BOOST_FUSION_ADAPT_STRUCT(clyde::raw::Conditional, condition, then_value, else_value)
 BOOST_FUSION_ADAPT_STRUCT(clyde::raw::Header, kind, name)
@@ -131,15 +133,15 @@ namespace clyde::detail {
 // Parses the longest expression that starts at `first` (after blanks, comments
 // and line ends) and ends before `last`. Returns false, leaving `first`, when
 // no expression starts there; throws SyntaxError for a malformed one.
-bool parse_raw_expression(const Source& source, It& first, It last, raw::Chain& out);
+bool parse_raw_expression(const Source& source, It& first, It last, raw::Operand& out);
 
-// raw -> ast. Throws SyntaxError ("number out of range", "expression too
-// long", "nested too deeply").
+// raw -> ast: associativity, offsets, literal values. Throws SyntaxError
+// ("number out of range", "expression too long").
 class Converter {
  public:
   explicit Converter(const Source& source) : base_(source.text().data()) {}
 
-  ast::ExprPtr expr(const raw::Chain& c);
+  ast::ExprPtr expr(const raw::Operand& o);
   ast::Name name(const raw::Name& n) const;
   ast::Ref ref(const raw::Ref& r) const;
   uint32_t offset(It p) const { return static_cast<uint32_t>(p - base_); }

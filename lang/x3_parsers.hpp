@@ -1,7 +1,8 @@
 // Hand-written X3 primitives shared by the grammars: the skipper, names and
-// keywords (case-insensitive, whole words), numbers, and the two directives
-// that bound nesting: `nested` (an opener such as '(' or IF, then its inside)
-// and `prefix` (a run of unary operators, then their operand).
+// keywords (case-insensitive, whole words), numbers, the directives that
+// bound nesting -- `nested` (an opener such as '(' or IF, then its inside),
+// `parens` and `prefix` (a run of unary operators, then their operand) --
+// and `chain`, one precedence level.
 #pragma once
 
 #include <boost/spirit/home/x3.hpp>
@@ -154,11 +155,46 @@ constexpr auto nested(char kind, Open open, Body body) {
       kind, x3::as_parser(open), body);
 }
 
+// '(' body ')' as a chain without operators that spans the parentheses (the
+// body parses its own ')').
+template <typename Body>
+struct parens_parser : x3::parser<parens_parser<Body>> {
+  using attribute_type = raw::Chain;
+  static bool const has_attribute = true;
+  Body body;
+  constexpr explicit parens_parser(Body b) : body(b) {}
+  template <typename Ctx, typename RCtx, typename Attr>
+  bool parse(It& first, It const& last, Ctx const& ctx, RCtx& rctx, Attr& attr) const {
+    It i = first;
+    x3::skip_over(i, last, ctx);
+    if (i == last || *i != '(') return false;
+    const It at = i++;
+    ParseState& st = x3::get<state_tag>(ctx);
+    if (++st.depth > kMaxNesting) throw too_deep(at);
+    st.open.push_back({'(', at});
+    raw::Chain c;
+    const bool ok = body.parse(i, last, ctx, rctx, c.first);
+    st.open.pop_back();
+    --st.depth;
+    if (!ok) return false;
+    c.begin = at;
+    c.end = i;
+    x3::traits::move_to(std::move(c), attr);
+    first = i;
+    return true;
+  }
+};
+template <typename Body>
+constexpr auto parens(Body body) {
+  return parens_parser<Body>(body);
+}
+
 // Unary operators (signs, or NOT when `logical`), each one nesting level,
-// then `body`. Operators without an operand are an expectation failure.
+// then `body`. Operators without an operand are an expectation failure;
+// without operators the operand is passed on as it is.
 template <typename Body>
 struct prefix_parser : x3::parser<prefix_parser<Body>> {
-  using attribute_type = raw::Prefix;
+  using attribute_type = raw::Operand;
   static bool const has_attribute = true;
   bool logical;
   Body body;
@@ -187,15 +223,21 @@ struct prefix_parser : x3::parser<prefix_parser<Body>> {
       out.ops.emplace_back(op, j);
       i = next;
     }
-    typename Body::attribute_type operand;
+    raw::Operand operand;
     const bool ok = body.parse(i, last, ctx, rctx, operand);
     st.depth -= static_cast<int>(out.ops.size());
     if (!ok) {
       if (!out.ops.empty()) throw x3::expectation_failure<It>(i, "an expression");
       return false;
     }
-    out.operand = std::move(operand);
-    x3::traits::move_to(std::move(out), attr);
+    if (out.ops.empty()) {
+      x3::traits::move_to(std::move(operand), attr);
+    } else {
+      out.begin = out.ops.front().second;
+      out.end = i;
+      out.operand = std::move(operand);
+      x3::traits::move_to(raw::Operand(std::move(out)), attr);
+    }
     first = i;
     return true;
   }
@@ -205,15 +247,69 @@ constexpr auto prefix(bool logical, Body body) {
   return prefix_parser<Body>(logical, body);
 }
 
+// head (op operand)*, one precedence level: head >> *(op > operand), built
+// by hand so that a lone head is passed on without a chain around it. With
+// `single`, a second operator is the expectation failure "no chained
+// relation" (a < b < c).
+template <typename Head, typename Op, typename Rest>
+struct chain_parser : x3::parser<chain_parser<Head, Op, Rest>> {
+  using attribute_type = raw::Operand;
+  static bool const has_attribute = true;
+  Head head;
+  Op op;
+  Rest rest;
+  bool single;
+  constexpr chain_parser(Head h, Op o, Rest r, bool s) : head(h), op(o), rest(r), single(s) {}
+  template <typename Ctx, typename RCtx, typename Attr>
+  bool parse(It& first, It const& last, Ctx const& ctx, RCtx& rctx, Attr& attr) const {
+    It i = first;
+    x3::skip_over(i, last, ctx);
+    const It begin = i;
+    raw::Operand lhs;
+    if (!head.parse(i, last, ctx, rctx, lhs)) return false;
+    raw::Chain chain;
+    for (;;) {
+      It j = i;
+      ast::BinaryOp o;
+      if (!op.parse(j, last, ctx, rctx, o)) break;
+      raw::Operand rhs;
+      if (!rest.parse(j, last, ctx, rctx, rhs))
+        throw x3::expectation_failure<It>(j, x3::what(rest));
+      chain.rest.push_back({o, std::move(rhs)});
+      i = j;
+      if (single) {
+        ast::BinaryOp again;
+        if (op.parse(j, last, ctx, rctx, again))
+          throw x3::expectation_failure<It>(i, "no chained relation");
+        break;
+      }
+    }
+    if (chain.rest.empty()) {
+      x3::traits::move_to(std::move(lhs), attr);
+    } else {
+      chain.first = std::move(lhs);
+      chain.begin = begin;
+      chain.end = i;
+      x3::traits::move_to(raw::Operand(std::move(chain)), attr);
+    }
+    first = i;
+    return true;
+  }
+};
+template <typename Head, typename Op, typename Rest>
+constexpr auto chain(Head head, Op op, Rest rest, bool single = false) {
+  return chain_parser<Head, Op, Rest>(head, op, rest, single);
+}
+
 // The expression grammar of expression_grammar.cpp, callable from the other
 // grammars without instantiating it again.
 struct expression_parser : x3::parser<expression_parser> {
-  using attribute_type = raw::Chain;
+  using attribute_type = raw::Operand;
   static bool const has_attribute = true;
   template <typename Ctx, typename RCtx, typename Attr>
   bool parse(It& first, It const& last, Ctx const& ctx, RCtx&, Attr& attr) const {
     const Source& source = x3::get<source_tag>(ctx);
-    raw::Chain c;
+    raw::Operand c;
     if (!parse_raw_expression(source, first, last, c)) return false;
     x3::traits::move_to(std::move(c), attr);
     return true;

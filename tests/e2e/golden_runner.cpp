@@ -17,8 +17,6 @@
 //   --- file out/x.csv        (any number of files the case must write)
 //   ...
 // With CLYDE_UPDATE_GOLDEN=1 the golden file is rewritten from the run.
-#include <fcntl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -30,7 +28,12 @@
 #include <string>
 #include <vector>
 
+#include "run_process.hpp"
+#include "text_compare.hpp"
+
 namespace fs = std::filesystem;
+using clyde::test::compare;
+using clyde::test::split_lines;
 
 namespace {
 
@@ -69,70 +72,6 @@ Golden read_golden(const fs::path& p) {
   return g;
 }
 
-std::vector<std::string> split_lines(const std::string& s) {
-  std::vector<std::string> out;
-  std::istringstream in(s);
-  std::string line;
-  while (std::getline(in, line)) out.push_back(line);
-  return out;
-}
-
-// Tokens: runs of number characters, and single other characters.
-std::vector<std::string> tokens(const std::string& line) {
-  std::vector<std::string> out;
-  size_t i = 0;
-  while (i < line.size()) {
-    const char* begin = line.c_str() + i;
-    char* end = nullptr;
-    const bool starts_number = std::isdigit(static_cast<unsigned char>(line[i])) ||
-                               ((line[i] == '-' || line[i] == '.') && i + 1 < line.size() &&
-                                (std::isdigit(static_cast<unsigned char>(line[i + 1])) || line[i + 1] == '.'));
-    if (starts_number) {
-      std::strtod(begin, &end);
-      if (end > begin) {
-        out.emplace_back(begin, static_cast<const char*>(end));
-        i += static_cast<size_t>(end - begin);
-        continue;
-      }
-    }
-    out.emplace_back(1, line[i]);
-    ++i;
-  }
-  return out;
-}
-
-bool same_token(const std::string& a, const std::string& b) {
-  if (a == b) return true;
-  char* ea = nullptr;
-  char* eb = nullptr;
-  const double x = std::strtod(a.c_str(), &ea);
-  const double y = std::strtod(b.c_str(), &eb);
-  if (*ea || *eb || a.empty() || b.empty()) return false;
-  if (!std::isdigit(static_cast<unsigned char>(a.back())) || !std::isdigit(static_cast<unsigned char>(b.back())))
-    return false;
-  return std::fabs(x - y) <= 1e-9 + 1e-6 * std::max(std::fabs(x), std::fabs(y));
-}
-
-bool compare(const std::string& what, const std::string& expected, const std::string& actual) {
-  const auto e = split_lines(expected), a = split_lines(actual);
-  bool ok = e.size() == a.size();
-  for (size_t i = 0; ok && i < e.size(); ++i) {
-    const auto te = tokens(e[i]), ta = tokens(a[i]);
-    ok = te.size() == ta.size();
-    for (size_t k = 0; ok && k < te.size(); ++k) ok = same_token(te[k], ta[k]);
-    if (!ok) {
-      std::cerr << what << ": line " << i + 1 << " differs\n  expected: " << e[i]
-                << "\n  actual:   " << a[i] << '\n';
-      return false;
-    }
-  }
-  if (!ok) {
-    std::cerr << what << ": expected " << e.size() << " lines, got " << a.size() << "\n--- expected\n"
-              << expected << "--- actual\n" << actual;
-  }
-  return ok;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -162,25 +101,9 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  const pid_t pid = fork();
-  if (pid == 0) {
-    if (chdir(work.c_str()) != 0) _exit(127);
-    const int in = open(stdin_file.c_str(), O_RDONLY);
-    const int out = open("stdout.txt", O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int err = open("stderr.txt", O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(in, 0);
-    dup2(out, 1);
-    dup2(err, 2);
-    setenv("CLYDE_PATH", "", 1);
-    std::vector<char*> argv2;
-    for (auto& a : args) argv2.push_back(a.data());
-    argv2.push_back(nullptr);
-    execv(argv2[0], argv2.data());
-    _exit(127);
-  }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  setenv("CLYDE_PATH", "", 1);
+  const int code = clyde::test::run_process(work, args, stdin_file, (work / "stdout.txt").string(),
+                                            (work / "stderr.txt").string());
   const std::string out = slurp(work / "stdout.txt"), err = slurp(work / "stderr.txt");
 
   const fs::path golden_path = cases / (name + ".golden");

@@ -36,8 +36,8 @@ std::string show(const ast::Command& c) {
       case Kind::Word: s += " word(" + a.text + ")"; break;
       case Kind::Quoted: s += " quoted(" + a.text + ")"; break;
       case Kind::Assignment:
-        s += " " + a.target->name.text + (a.target->system ? "[" + a.target->system->text + "]" : "") +
-             "=" + tree(*a.value);
+        s += " " + a.target->name.text +
+             (a.target->system ? "[" + a.target->system->text + "]" : "") + "=" + tree(*a.value);
         break;
     }
   }
@@ -163,7 +163,8 @@ TEST(Commands, FilesLinesAndComments) {
 }
 
 TEST(CommandErrors, Pinned) {
-  EXPECT_EQ(one("par m3:"), "cmd:1:8: error: expected a value after 'm3:'\n  par m3:\n         ^\n");
+  EXPECT_EQ(one("par m3:"),
+            "cmd:1:8: error: expected a value after 'm3:'\n  par m3:\n         ^\n");
   EXPECT_EQ(one("par m3 :  \" none"),
             "cmd:1:9: error: expected a value after 'm3:'\n  par m3 :  \" none\n          ^\n");
   EXPECT_EQ(one("par k[pi]: )"),

@@ -163,7 +163,8 @@ TEST(ExpressionErrors, Pinned) {
   EXPECT_EQ(expr("a<b<c"), "t.t:1:4: error: relations do not chain; use AND\n  a<b<c\n     ^\n");
   EXPECT_EQ(expr("a == b <> c"),
             "t.t:1:8: error: relations do not chain; use AND\n  a == b <> c\n         ^~\n");
-  EXPECT_EQ(expr("(a+b"), "t.t:1:5: error: expected ')' to close '(' at column 1\n  (a+b\n      ^\n");
+  EXPECT_EQ(expr("(a+b"),
+            "t.t:1:5: error: expected ')' to close '(' at column 1\n  (a+b\n      ^\n");
   EXPECT_EQ(expr("x*(a b)"),
             "t.t:1:6: error: expected ')' to close '(' at column 3\n  x*(a b)\n       ^\n");
   EXPECT_EQ(expr("f(a b)"),
@@ -176,7 +177,8 @@ TEST(ExpressionErrors, Pinned) {
             "t.t:1:5: error: expected an expression after '*'\n  a * * b\n      ^\n");
   EXPECT_EQ(expr("-"), "t.t:1:2: error: expected an expression after '-'\n  -\n   ^\n");
   EXPECT_EQ(expr("NOT"), "t.t:1:4: error: expected an expression after 'NOT'\n  NOT\n     ^\n");
-  EXPECT_EQ(expr("a AND"), "t.t:1:6: error: expected an expression after 'AND'\n  a AND\n       ^\n");
+  EXPECT_EQ(expr("a AND"),
+            "t.t:1:6: error: expected an expression after 'AND'\n  a AND\n       ^\n");
   EXPECT_EQ(expr("x["), "t.t:1:3: error: expected a system name after '['\n  x[\n    ^\n");
   EXPECT_EQ(expr("x[s"), "t.t:1:4: error: expected ']' to close '[' at column 2\n  x[s\n     ^\n");
   EXPECT_EQ(expr("IF a b"),
@@ -185,17 +187,21 @@ TEST(ExpressionErrors, Pinned) {
   EXPECT_EQ(expr("1 + IF a THEN b"),
             "t.t:1:16: error: expected 'ELSE' to complete 'IF' at column 5 (every IF needs an "
             "ELSE)\n  1 + IF a THEN b\n                 ^\n");
-  EXPECT_EQ(expr("IF THEN"), "t.t:1:4: error: expected an expression after 'IF'\n  IF THEN\n     ^~~~\n");
+  EXPECT_EQ(expr("IF THEN"),
+            "t.t:1:4: error: expected an expression after 'IF'\n  IF THEN\n     ^~~~\n");
   EXPECT_EQ(expr("a b"), "t.t:1:3: error: unexpected 'b' after the expression\n  a b\n    ^\n");
   EXPECT_EQ(expr("f(x) (y)"),
             "t.t:1:6: error: unexpected '(' after the expression\n  f(x) (y)\n       ^\n");
   EXPECT_EQ(expr(""), "t.t:1:1: error: expected an expression\n  \n  ^\n");
   EXPECT_EQ(expr(")"), "t.t:1:1: error: expected an expression, found ')'\n  )\n  ^\n");
-  EXPECT_EQ(expr("new"), "t.t:1:1: error: 'new' is a keyword and cannot name a variable\n  new\n  ^~~\n");
-  EXPECT_EQ(expr("x + Time"),
-            "t.t:1:5: error: 'Time' is a keyword and cannot name a variable\n  x + Time\n      ^~~~\n");
+  EXPECT_EQ(expr("new"),
+            "t.t:1:1: error: 'new' is a keyword and cannot name a variable\n  new\n  ^~~\n");
+  EXPECT_EQ(
+      expr("x + Time"),
+      "t.t:1:5: error: 'Time' is a keyword and cannot name a variable\n  x + Time\n      ^~~~\n");
   EXPECT_EQ(expr("sin(state)"),
-            "t.t:1:5: error: 'state' is a keyword and cannot name a variable\n  sin(state)\n      ^~~~~\n");
+            "t.t:1:5: error: 'state' is a keyword and cannot name a variable\n  sin(state)\n      "
+            "^~~~~\n");
   EXPECT_EQ(expr("x[end]"),
             "t.t:1:3: error: 'end' is a keyword and cannot name a system\n  x[end]\n    ^~~\n");
   EXPECT_EQ(expr("a + then"),
@@ -210,8 +216,10 @@ TEST(ExpressionErrors, ParenthesisOpenedOnAnotherLine) {
 TEST(ExpressionErrors, BadBytes) {
   EXPECT_EQ(expr(std::string("a + \x01")),
             "t.t:1:5: error: unexpected character '\\x01'\n  a +  \n      ^\n");
-  EXPECT_EQ(expr("a \xce\xb8"), "t.t:1:3: error: unexpected character '\\xce'\n  a \xce\xb8\n    ^\n");
-  EXPECT_EQ(expr(std::string("\x7f", 1)), "t.t:1:1: error: unexpected character '\\x7f'\n   \n  ^\n");
+  EXPECT_EQ(expr("a \xce\xb8"),
+            "t.t:1:3: error: unexpected character '\\xce'\n  a \xce\xb8\n    ^\n");
+  EXPECT_EQ(expr(std::string("\x7f", 1)),
+            "t.t:1:1: error: unexpected character '\\x7f'\n   \n  ^\n");
   EXPECT_EQ(expr(std::string("x\0y", 3)),
             "t.t:1:2: error: unexpected character '\\x00'\n  x y\n   ^\n");
 }

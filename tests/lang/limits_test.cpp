@@ -11,6 +11,8 @@
 #include <cstdlib>
 #include <functional>
 
+#include <pthread.h>
+
 #include "parse_test_util.hpp"
 
 namespace clyde {
@@ -97,6 +99,48 @@ TEST(Limits, DeepUnaryIfNotCallsAndExponents) {
   });
 }
 
+// Runs f on a thread with a 256 KB stack.
+void on_small_stack(const std::function<void()>& f) {
+  pthread_attr_t attr;
+  ASSERT_EQ(pthread_attr_init(&attr), 0);
+  ASSERT_EQ(pthread_attr_setstacksize(&attr, 256 << 10), 0);
+  pthread_t thread;
+  auto run = [](void* arg) -> void* {
+    (*static_cast<const std::function<void()>*>(arg))();
+    return nullptr;
+  };
+  ASSERT_EQ(pthread_create(&thread, &attr, run, const_cast<std::function<void()>*>(&f)), 0);
+  pthread_join(thread, nullptr);
+  pthread_attr_destroy(&attr);
+}
+
+// Deep input is parsed on a stack of the parser's own, whatever the caller has.
+TEST(Limits, TheCallersStackDoesNotLimitNesting) {
+  const std::string deep = repeat("(", 200) + "x" + repeat(")", 200);
+  const std::string too_deep = repeat("(", 10000) + "x";
+  const std::string ifs = repeat("IF a THEN b ELSE ", 200) + "c";
+  const std::string system = "continuous system s\ny = " + deep + "\nend\n";
+  ast::ExprPtr a, b, c;
+  ast::SystemFile f;
+  ast::CommandFile g;
+  Diagnostics d1, d2, d3, d4, d5;
+  on_small_stack([&] {
+    a = parse_expression(source(deep), 0, static_cast<uint32_t>(deep.size()), d1);
+    b = parse_expression(source(too_deep), 0, static_cast<uint32_t>(too_deep.size()), d2);
+    c = parse_expression(source(ifs), 0, static_cast<uint32_t>(ifs.size()), d3);
+    f = parse_system_file(source(system), d4);
+    g = parse_command_file(source("par a: " + deep + "\n"), d5);
+  });
+  EXPECT_TRUE(a);
+  EXPECT_FALSE(b);
+  EXPECT_EQ(first_message(d2), kTooDeep);
+  EXPECT_TRUE(c);
+  EXPECT_TRUE(d4.empty());
+  EXPECT_EQ(f.systems.size(), 1u);
+  EXPECT_TRUE(d5.empty());
+  EXPECT_EQ(g.commands.size(), 1u);
+}
+
 TEST(Limits, LongChains) {
   fast([] {
     const Outcome o = expression("x" + repeat("+x", 99999));
@@ -142,7 +186,8 @@ TEST(Limits, OneMegabyteIdentifier) {
   });
   fast([&] {
     Diagnostics d;
-    auto f = parse_system_file(source("continuous system s\n" + name + " = " + name + "*2\nend\n"), d);
+    auto f =
+        parse_system_file(source("continuous system s\n" + name + " = " + name + "*2\nend\n"), d);
     EXPECT_TRUE(d.empty());
     ASSERT_EQ(f.systems.size(), 1u);
     std::ostringstream out;

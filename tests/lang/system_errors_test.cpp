@@ -27,8 +27,9 @@ TEST(SystemErrors, Statements) {
   EXPECT_EQ(body_error("y = sin(x + (1 - z)"),
             "t.t:2:20: error: expected ')' to close '(' at column 8\n  y = sin(x + (1 - z)\n"
             "                     ^\n");
-  EXPECT_EQ(body_error("y = 2 x"),
-            "t.t:2:7: error: unexpected 'x' after the end of the statement\n  y = 2 x\n        ^\n");
+  EXPECT_EQ(
+      body_error("y = 2 x"),
+      "t.t:2:7: error: unexpected 'x' after the end of the statement\n  y = 2 x\n        ^\n");
   EXPECT_EQ(body_error("x y = 1"),
             "t.t:2:3: error: expected '=' or ':' after 'x'\n  x y = 1\n    ^\n");
   EXPECT_EQ(body_error("x"), "t.t:2:2: error: expected '=' or ':' after 'x'\n  x\n   ^\n");
@@ -49,6 +50,9 @@ TEST(SystemErrors, Statements) {
             "ELSE)\n  u = IF v < 0 THEN 1\n                     ^\n");
   EXPECT_EQ(body_error("3 = x"),
             "t.t:2:1: error: unexpected '3' at the start of a statement\n  3 = x\n  ^\n");
+  EXPECT_EQ(body_error("x = a\n  + b"),
+            "t.t:3:3: error: unexpected '+' at the start of a statement (to continue the line "
+            "above, end it with the operator)\n    + b\n    ^\n");
   EXPECT_EQ(body_error("(x) = 1"),
             "t.t:2:1: error: unexpected '(' at the start of a statement\n  (x) = 1\n  ^\n");
   EXPECT_EQ(body_error("x = 1e999"),
@@ -61,7 +65,8 @@ TEST(SystemErrors, Statements) {
 }
 
 TEST(SystemErrors, Declarations) {
-  EXPECT_EQ(body_error("STATE"), "t.t:2:6: error: expected a name after 'STATE'\n  STATE\n       ^\n");
+  EXPECT_EQ(body_error("STATE"),
+            "t.t:2:6: error: expected a name after 'STATE'\n  STATE\n       ^\n");
   EXPECT_EQ(body_error("state \" none"),
             "t.t:2:6: error: expected a name after 'state'\n  state \" none\n       ^\n");
   EXPECT_EQ(body_error("input u, v"),
@@ -207,8 +212,8 @@ TEST(SystemErrors, BinaryBytes) {
   std::string all;
   for (int i = 0; i < 256; ++i) all += static_cast<char>(i);
   for (int shift = 0; shift < 16; ++shift) {
-    std::string text = "continuous system s\n" + all.substr(shift * 16) + all.substr(0, shift * 16) +
-                       "\nend\n";
+    std::string text =
+        "continuous system s\n" + all.substr(shift * 16) + all.substr(0, shift * 16) + "\nend\n";
     Diagnostics d;
     parse_system_file(testing::source(text), d);
     EXPECT_TRUE(d.has_errors());

@@ -247,7 +247,8 @@ TEST(SystemFile, LineEndings) {
   const std::string expected_tree = "continuous a\n  input u\n  x = (+ u 1)\n  y: 2\n";
   const std::string expected_errors =
       "t.t:10:8: error: expected an expression after '+'\n  z = 1 +\n         ^\n";
-  for (const std::string* text : {&unix_text, static_cast<const std::string*>(&crlf), static_cast<const std::string*>(&cr)}) {
+  for (const std::string* text :
+       {&unix_text, static_cast<const std::string*>(&crlf), static_cast<const std::string*>(&cr)}) {
     auto p = system_file(*text);
     EXPECT_EQ(dump(p.file), expected_tree);
     EXPECT_EQ(p.errors, expected_errors);

@@ -2,7 +2,6 @@
 // its CSV is compared with the independent reference trajectories
 // (tests/data/reference/ch3, computed with SciPy's DOP853 at rtol 1e-10).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -12,6 +11,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "tests/e2e/run_process.hpp"
 
 namespace {
 
@@ -42,20 +43,10 @@ Table read_csv(const fs::path& p) {
 }
 
 int run_clyde(const fs::path& cwd, const std::vector<std::string>& args) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    if (chdir(cwd.c_str()) != 0) _exit(127);
-    std::vector<std::string> a = {CLYDE_BINARY};
-    a.insert(a.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (auto& s : a) argv.push_back(s.data());
-    argv.push_back(nullptr);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::vector<std::string> a = {CLYDE_BINARY};
+  a.insert(a.end(), args.begin(), args.end());
+  return clyde::test::run_process(cwd, a, "/dev/null", (cwd / "stdout.txt").string(),
+                                  (cwd / "stderr.txt").string());
 }
 
 struct Case {
