@@ -284,7 +284,7 @@ class Checker {
       const Variable& s = sys().vars[sys().states[nd]];
       auto& e = error(s.offset,
                       std::to_string(ns) + " states but " + std::to_string(nd) + " " + word +
-                          " names: state '" + s.name + "' has no " +
+                          (nd == 1 ? " name" : " names") + ": state '" + s.name + "' has no " +
                           (discrete() ? "NEW value" : "derivative"),
                       static_cast<uint32_t>(s.name.size()));
       diags_.note(e, nullptr, 0,
@@ -293,7 +293,7 @@ class Checker {
       const Variable& d = sys().vars[ders_[ns].first];
       auto& e = error(d.offset,
                       std::to_string(nd) + " " + word + " names but " + std::to_string(ns) +
-                          " states: '" + d.name + "' has no state",
+                          (ns == 1 ? " state" : " states") + ": '" + d.name + "' has no state",
                       static_cast<uint32_t>(d.name.size()));
       diags_.note(e, nullptr, 0,
                   std::string(word) + " names pair with STATE names by position");
@@ -484,7 +484,8 @@ class Checker {
                        v.definition->section == ast::Section::Initial);
       if (!ok)
         error(r.name.offset, "INITIAL statements run once before the simulation and cannot use '" +
-                                 v.name + "', a " + std::string(kind_name(v.kind)) +
+                                 v.name + "', " + (v.kind == VarKind::Input ? "an " : "a ") +
+                                 std::string(kind_name(v.kind)) +
                                  " that changes during it",
               r.name.length());
     }

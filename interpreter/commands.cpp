@@ -420,7 +420,7 @@ void CommandRunner::simu() {
     d.source = src_;
     d.offset = cmd_.offset;
     d.length = cmd_.verb.length();
-    d.message = "simulation failed: " + d.message + " (the results up to there are kept)";
+    d.message = "simulation failed: " + d.message + "; the results up to there are kept";
     e.diagnostics.add(d);
     throw e;
   }

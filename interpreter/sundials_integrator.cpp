@@ -314,8 +314,8 @@ std::string SundialsIntegrator::describe(int flag) const {
   }
   if (const char* own = wording(flag)) what = own;
   if (!callback_error_.empty()) what += "; " + callback_error_;
-  return "at t = " + number(current_time()) + " " + what + " (" +
-         flag_name(flag) + ")";
+  // The caller reports the time (current_time()) and step itself.
+  return what + " (" + flag_name(flag) + ")";
 }
 
 }  // namespace clyde::interp::sundials

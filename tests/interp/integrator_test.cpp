@@ -553,7 +553,7 @@ TEST(IntegratorFailure, RightHandSideFailuresAreReportedQuietly) {
                                                                         : "(ARK_"),
                 std::string::npos)
           << c.failure;
-      EXPECT_EQ(c.failure.rfind("at t = ", 0), 0u) << c.failure;
+      EXPECT_NE(c.failure.rfind("at t = ", 0), 0u) << c.failure;  // the caller says when
       if (mode == Breaking::Throws) {
         EXPECT_NE(c.failure.find("threw: boom"), std::string::npos) << c.failure;
       }

@@ -262,7 +262,7 @@ END
   EXPECT_FALSE(run("syst bad\nsimu 0 1"));
   EXPECT_EQ(err(),
             "cmd:2:1: error: simulation failed: at t = 0 (the start) the derivatives are not "
-            "finite: d/dt x (the results up to there are kept)\n"
+            "finite: d/dt x; the results up to there are kept\n"
             "  simu 0 1\n"
             "  ^~~~\n"
             "bad.t:4:1: note: q[bad] = inf (with d = 0)\n"
