@@ -22,6 +22,10 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # std::string's operator+ (GCC bug 105651); nothing of ours is involved.
   add_compile_options(-Wno-restrict)
 endif()
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  # Spirit X3 grammars mix >> (sequence) and > (expectation) as designed.
+  add_compile_options(-Wno-overloaded-shift-op-parentheses)
+endif()
 if(CLYDE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)

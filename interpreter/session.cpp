@@ -22,7 +22,8 @@ void Session::report(const Diagnostics& diags) { print(err_, diags); }
 
 std::vector<fs::path> Session::search_path() const {
   std::vector<fs::path> dirs = {fs::path(".")};
-  if (!frames_.empty()) dirs.push_back(frames_.back().directory);
+  if (!frames_.empty() && frames_.back().directory != fs::path("."))
+    dirs.push_back(frames_.back().directory);
   if (const char* p = std::getenv("CLYDE_PATH")) {
     std::stringstream ss(p);
     std::string d;
@@ -68,7 +69,7 @@ bool Session::load_command_file(const fs::path& path, bool keep_going) {
     report(diags);
     return false;
   }
-  frames_.push_back(Frame{nullptr, {}, path.parent_path()});
+  frames_.push_back(Frame{nullptr, {}, path.has_parent_path() ? path.parent_path() : fs::path(".")});
   const bool ok = execute_all(file, keep_going);
   frames_.pop_back();
   if (ok && defining_) {

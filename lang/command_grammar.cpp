@@ -19,7 +19,6 @@ bool ends_word(char c) {
 // bytes are allowed: file names).
 struct word_parser : x3::parser<word_parser> {
   using attribute_type = raw::CommandArg;
-  static bool const has_attribute = true;
   template <typename Ctx, typename RCtx, typename Attr>
   bool parse(It& first, It const& last, Ctx const&, RCtx&, Attr& attr) const {
     It j = first;
@@ -39,7 +38,6 @@ struct word_parser : x3::parser<word_parser> {
 // 'text', with '' standing for one quote.
 struct quoted_parser : x3::parser<quoted_parser> {
   using attribute_type = raw::CommandArg;
-  static bool const has_attribute = true;
   template <typename Ctx, typename RCtx, typename Attr>
   bool parse(It& first, It const& last, Ctx const&, RCtx&, Attr& attr) const {
     if (first == last || *first != '\'') return false;

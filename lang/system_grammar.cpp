@@ -16,7 +16,6 @@ using ast::SystemKind;
 // INITIAL / SORT alone: sets raw::SectionMark (its own place included).
 struct section_parser : x3::parser<section_parser> {
   using attribute_type = raw::SectionMark;
-  static bool const has_attribute = true;
   template <typename Ctx, typename RCtx, typename Attr>
   bool parse(It& first, It const& last, Ctx const& ctx, RCtx&, Attr& attr) const {
     It i = first;
@@ -327,7 +326,7 @@ class SystemFileParser {
     raw::Header h;
     bool matched;
     if (!parse(header, line, h, matched)) return false;
-    current_.emplace();
+    current_ = Open{};
     current_->system.kind = h.kind;
     current_->system.name = convert_.name(h.name);
     current_->system.offset = convert_.offset(line.begin);

@@ -44,7 +44,6 @@ inline constexpr skipper_parser skipper{};
 // (command verbs may be `end`).
 struct name_parser : x3::parser<name_parser> {
   using attribute_type = raw::Name;
-  static bool const has_attribute = true;
   bool keywords_allowed = false;
   constexpr explicit name_parser(bool keywords) : keywords_allowed(keywords) {}
   template <typename Ctx, typename RCtx, typename Attr>
@@ -86,7 +85,6 @@ inline constexpr keyword_parser kw(const char* w) { return keyword_parser(w); }
 // number ("2x", "1.5.3") is an error, not the start of the next token.
 struct number_parser : x3::parser<number_parser> {
   using attribute_type = raw::Number;
-  static bool const has_attribute = true;
   template <typename Ctx, typename RCtx, typename Attr>
   bool parse(It& first, It const& last, Ctx const& ctx, RCtx&, Attr& attr) const {
     It i = first;
@@ -127,7 +125,6 @@ struct number_parser : x3::parser<number_parser> {
 template <typename Open, typename Body>
 struct nested_parser : x3::parser<nested_parser<Open, Body>> {
   using attribute_type = typename Body::attribute_type;
-  static bool const has_attribute = true;
   char kind;
   Open open;
   Body body;
@@ -160,7 +157,6 @@ constexpr auto nested(char kind, Open open, Body body) {
 template <typename Body>
 struct parens_parser : x3::parser<parens_parser<Body>> {
   using attribute_type = raw::Chain;
-  static bool const has_attribute = true;
   Body body;
   constexpr explicit parens_parser(Body b) : body(b) {}
   template <typename Ctx, typename RCtx, typename Attr>
@@ -195,7 +191,6 @@ constexpr auto parens(Body body) {
 template <typename Body>
 struct prefix_parser : x3::parser<prefix_parser<Body>> {
   using attribute_type = raw::Operand;
-  static bool const has_attribute = true;
   bool logical;
   Body body;
   constexpr prefix_parser(bool l, Body b) : logical(l), body(b) {}
@@ -254,7 +249,6 @@ constexpr auto prefix(bool logical, Body body) {
 template <typename Head, typename Op, typename Rest>
 struct chain_parser : x3::parser<chain_parser<Head, Op, Rest>> {
   using attribute_type = raw::Operand;
-  static bool const has_attribute = true;
   Head head;
   Op op;
   Rest rest;
@@ -305,7 +299,6 @@ constexpr auto chain(Head head, Op op, Rest rest, bool single = false) {
 // grammars without instantiating it again.
 struct expression_parser : x3::parser<expression_parser> {
   using attribute_type = raw::Operand;
-  static bool const has_attribute = true;
   template <typename Ctx, typename RCtx, typename Attr>
   bool parse(It& first, It const& last, Ctx const& ctx, RCtx&, Attr& attr) const {
     const Source& source = x3::get<source_tag>(ctx);

@@ -4,7 +4,8 @@
 //   doc_runner CLYDE DOC.md
 //
 // In each section (a `##` heading) a fresh directory collects the files of
-// blocks opened with ```clyde file=NAME.t, and each block opened with
+// blocks opened with ```clyde file=NAME.t (files given before the first
+// section are copied into every section), and each block opened with
 // ```session runs as one piped session: its lines starting with "> " are the
 // commands, the other lines what Clyde prints (stdout and stderr together).
 // Numbers compare within a tolerance, everything else exactly.
@@ -49,12 +50,14 @@ int main(int argc, char** argv) {
   int section = 0, failures = 0, sessions = 0, line_no = 0;
   fs::path dir = root / "0";
   fs::create_directories(dir);
+  std::vector<std::pair<std::string, std::string>> shared;  // files before the first section
   std::string line;
   while (std::getline(in, line)) {
     ++line_no;
     if (line.rfind("## ", 0) == 0) {
       dir = root / std::to_string(++section);
       fs::create_directories(dir);
+      for (const auto& [name, text] : shared) std::ofstream(dir / name) << text;
       continue;
     }
     if (line.rfind("```", 0) != 0) continue;
@@ -68,6 +71,7 @@ int main(int argc, char** argv) {
     }
     if (info.rfind("clyde file=", 0) == 0) {
       std::ofstream(dir / info.substr(11)) << body;
+      if (section == 0) shared.emplace_back(info.substr(11), body);
     } else if (info == "session") {
       Session s;
       s.line = start;

@@ -1,5 +1,6 @@
 // Comparison of program output with expected text: line by line, numbers
-// within a tolerance (1e-6 relative, 1e-9 absolute), everything else exact.
+// within a tolerance (1e-6 relative, 1e-9 absolute), everything else exact;
+// an expected line ending in "..." needs only to match the start.
 #pragma once
 
 #include <cmath>
@@ -59,7 +60,12 @@ inline bool compare(const std::string& what, const std::string& expected, const 
   const auto e = split_lines(expected), a = split_lines(actual);
   bool ok = e.size() == a.size();
   for (size_t i = 0; ok && i < e.size(); ++i) {
-    const auto te = tokens(e[i]), ta = tokens(a[i]);
+    // An expected line ending in "..." matches any line that starts so (for
+    // figures that change from run to run, such as wall times).
+    const bool prefix = e[i].size() >= 3 && e[i].compare(e[i].size() - 3, 3, "...") == 0;
+    const auto te = tokens(prefix ? e[i].substr(0, e[i].size() - 3) : e[i]);
+    auto ta = tokens(a[i]);
+    if (prefix && ta.size() > te.size()) ta.resize(te.size());
     ok = te.size() == ta.size();
     for (size_t k = 0; ok && k < te.size(); ++k) ok = same_token(te[k], ta[k]);
     if (!ok) {
