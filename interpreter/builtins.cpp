@@ -27,6 +27,25 @@ const Builtin* find_builtin(std::string_view lower_name) {
   return nullptr;
 }
 
+Op binary_op(ast::BinaryOp op) {
+  switch (op) {
+    case ast::BinaryOp::Add: return Op::Add;
+    case ast::BinaryOp::Sub: return Op::Sub;
+    case ast::BinaryOp::Mul: return Op::Mul;
+    case ast::BinaryOp::Div: return Op::Div;
+    case ast::BinaryOp::Pow: return Op::Pow;
+    case ast::BinaryOp::Lt: return Op::Lt;
+    case ast::BinaryOp::Le: return Op::Le;
+    case ast::BinaryOp::Gt: return Op::Gt;
+    case ast::BinaryOp::Ge: return Op::Ge;
+    case ast::BinaryOp::Eq: return Op::Eq;
+    case ast::BinaryOp::Ne: return Op::Ne;
+    case ast::BinaryOp::And: return Op::And;
+    case ast::BinaryOp::Or: return Op::Or;
+  }
+  return Op::Count;
+}
+
 std::optional<double> builtin_constant(std::string_view lower_name) {
   if (lower_name == "pi") return std::numbers::pi;
   return std::nullopt;

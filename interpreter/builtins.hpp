@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "interpreter/ops.hpp"
+#include "lang/ast.hpp"
 
 namespace clyde::interp {
 
@@ -19,6 +20,9 @@ struct Builtin {
 
 const Builtin* find_builtin(std::string_view lower_name);
 const std::vector<Builtin>& builtins();
+
+// The operation of a binary operator of the language.
+Op binary_op(ast::BinaryOp op);
 
 // Built-in constants (pi).
 std::optional<double> builtin_constant(std::string_view lower_name);

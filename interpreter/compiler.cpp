@@ -119,28 +119,6 @@ uint32_t Compiler::emit(Op op, uint32_t a, uint32_t b, uint32_t c, int arity) {
   return dst;
 }
 
-namespace {
-
-Op binary(ast::BinaryOp op) {
-  switch (op) {
-    case ast::BinaryOp::Add: return Op::Add;
-    case ast::BinaryOp::Sub: return Op::Sub;
-    case ast::BinaryOp::Mul: return Op::Mul;
-    case ast::BinaryOp::Div: return Op::Div;
-    case ast::BinaryOp::Pow: return Op::Pow;
-    case ast::BinaryOp::Lt: return Op::Lt;
-    case ast::BinaryOp::Le: return Op::Le;
-    case ast::BinaryOp::Gt: return Op::Gt;
-    case ast::BinaryOp::Ge: return Op::Ge;
-    case ast::BinaryOp::Eq: return Op::Eq;
-    case ast::BinaryOp::Ne: return Op::Ne;
-    case ast::BinaryOp::And: return Op::And;
-    case ast::BinaryOp::Or: return Op::Or;
-  }
-  return Op::Count;
-}
-
-}  // namespace
 
 uint32_t Compiler::value(const ast::Expr& e) {
   return std::visit(
@@ -165,7 +143,7 @@ uint32_t Compiler::value(const ast::Expr& e) {
             return chain(e);
           const uint32_t l = value(*n.lhs);
           const uint32_t r = value(*n.rhs);
-          const Op op = binary(n.op);
+          const Op op = binary_op(n.op);
           // x^2 is exactly x*x; other powers keep pow()'s rounding.
           if (op == Op::Pow && slots_.variability(r) == Variability::Const &&
               slots_.initial(r) == 2.0)

@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
+
 #include "parse_test_util.hpp"
 
 namespace clyde {
@@ -287,7 +290,19 @@ TEST(SystemFile, LooksLikeSystemFile) {
   EXPECT_FALSE(looks_like_system_file(Source("a", "\" continuous system\nplot x\n")));
 }
 
-// ---- the thesis appendix, OCR damage repaired (LaTeX back to ASCII) ------
+// ---- the thesis appendix -------------------------------------------------
+
+// A repaired listing as it is in scripts/thesis.
+std::string listing(const std::string& name) {
+  std::ifstream in(std::string(CLYDE_SOURCE_DIR) + "/scripts/thesis/" + name);
+  std::ostringstream text;
+  text << in.rdbuf();
+  EXPECT_FALSE(text.str().empty()) << name;
+  return text.str();
+}
+
+// ThreeLinkSys as printed in the appendix, with the blank line the OCR puts
+// after every line, repaired only where the OCR set it as LaTeX.
 
 const char* const kThreeLinkSys = R"(CONTINUOUS SYSTEM ThreeLinkSys
 
@@ -340,107 +355,7 @@ end
 "END OF THE PROGRAMME.
 )";
 
-const char* const kMQValue = R"(CONTINUOUS SYSTEM MQValue
-"
-"THIS SYSTEM CALCULATES THE TERMS OF M(theta)^-1, AND Q(theta, thetadot).
-"INPUT THE ANGLES AND THEIR FIRST DERIVATIVES.
-input theta1 theta2 theta3 thetadot1 thetadot2 thetadot3
-"OUTPUT THE TERMS OF M(theta)^-1, AND Q(theta, thetadot).
-output MM11 MM12 MM13 MM21 MM22 MM23 MM31 MM32 MM33 Q1 Q2 Q3
-"WHERE MMij IS THE TERM OF iTH ROW jTH COLUMN OF M(theta)^-1.
-"Qi IS iTH TERM OF Q(theta, thetadot).
-"DEFINE THE SYSTEM'S TIME t.
-time t
-"THE ASSIGNMENTS BELOW ARE THE TERMS OF M(theta) AND Q(theta, thetadot).
-M111 = cos(2*(theta2+theta3))*(m3*l3^2-4*I3X+4*I3Y)
-M112 = cos(2*theta2)*(m2*l2^2+4*m3*l2^2-4*I2X+4*I2Y)
-M113 = 4*cos(theta3)*m3*l2*l3+4*cos(2*theta2+theta3)*m3*l2*l3+m2*l2^2
-M114 = 4*m3*l2^2+m3*l3^2+8*I1Y+4*I2X+4*I2Y+4*I3X+4*I3Y
-M11 = (M111+M112+M113+M114)/8
-M12 = 0
-M13 = 0
-M21 = 0
-M22 = (cos(theta3)*l3+l2)*m3*l2+(m2*l2^2+m3*l3^2)/4+I2Z+I3Z
-M23 = (2*cos(theta3)*m3*l2*l3+m3*l3^2+4*I3Z)/4
-M31 = 0
-M32 = (2*cos(theta3)*m3*l2*l3+m3*l3^2+4*I3Z)/4
-M33 = (m3*l3^2+4*I3Z)/4
-DETM = M11*(M22*M33-M23*M32)+M21*(M32*M13-M12*M33)+M31*(M12*M23-M22*M13)
-MM11 = (M22*M33-M23*M32)/DETM
-MM12 = (M32*M13-M12*M33)/DETM
-MM13 = (M12*M23-M22*M13)/DETM
-MM21 = (M23*M31-M21*M33)/DETM
-MM22 = (M11*M33-M31*M13)/DETM
-MM23 = (M21*M13-M11*M23)/DETM
-MM31 = (M21*M32-M22*M31)/DETM
-MM32 = (M12*M31-M11*M32)/DETM
-MM33 = (M11*M22-M21*M12)/DETM
-Q11 = -sin(2*(theta2+theta3))*thetadot1*m3^3*thetadot2+thetadot3
-Q12 = sin(2*(theta2+theta3))*thetadot1^4*(I3X-I3Y)*(thetadot2+thetadot3)
-Q13 = 2*sin(2*theta2+theta3)*m3*thetadot1^2*thetadot3*(-2*thetadot2-thetadot3)
-Q14 = sin(2*theta2)*thetadot1*thetadot2*(-12*I2*(m2+4*m3)+4*I2X-4*I2Y)
-Q15 = -2*sin(theta3)*m3*thetadot1*thetadot3^2
-Q1 = (Q11+Q12+Q13+Q14+Q15)/4
-Q21 = sin(2*(theta2+theta3))*thetadot1*thetadot1*(m3^3*thetadot2-4*I3X+4*I3Y)
-Q22 = 4*sin(2*theta2+theta3)*m3*thetadot1*thetadot1^2
-Q23 = sin(2*theta2)*thetadot1*thetadot1*((m2+4*m3)*thetadot2-4*I2X+4*I2Y)
-Q24 = 4*sin(theta3)*m3*thetadot3^2*(-2*thetadot2-thetadot3)
-Q25 = 4*cos(theta2)*G*thetadot1^2*(m2+2*m3)+4*cos(theta2+theta3)*G*m3^3
-Q2 = (Q21+Q22+Q23+Q24+Q25)/8
-Q31 = sin(2*(theta2+theta3))*thetadot1*thetadot1*m3^3*thetadot2-4*I3X+4*I3Y
-Q32 =
 
-m3^3*(2*sin(2*theta2+theta3))*thetadot1*thetadot1^2+4*cos(theta2+theta3)*G
-Q33=2*sin(theta3)*M3*thetadot1*thetadot1+2*thetadot2*thetadot2
-Q3 = (Q31+Q32+Q33)/8
-"GIVE THE VALUES OF ALL CONSTANTS.
-I1:0.3
-I2:0.5
-I3:0.4
-m1:25
-m2:5
-m3:10
-G:9.801
-I1X:0.1875
-I1Y:0
-I1Z:0.1875
-I2X:0
-I2Y:0.104
-I2Z:0.104
-I3X:0
-I3Y:0.133
-I3Z:0.133
-end
-"END OF THE PROGRAMME.
-)";
-
-const char* const kConnectingSys = R"(CONNECTING SYSTEM ConnectingSys
-"
-"THIS IS THE CONNECTING PROGRAMME FOR CONNECTING THE PROGRAMS OF MQValue AND ThreeLinkSys.
-"DEFINE THE SYSTEM'S TIME t.
-time t
-"THE CONNECTING ASSIGNMENTS.
-q1[ThreeLinkSys] = q1[MQValue]
-q2[ThreeLinkSys] = q2[MQValue]
-q3[ThreeLinkSys] = q3[MQValue]
-theta1[MQValue] = theta1[ThreeLinkSys]
-theta2[MQValue] = theta2[ThreeLinkSys]
-theta3[MQValue] = theta3[ThreeLinkSys]
-thetadot1[MQValue] = thetadot1[ThreeLinkSys]
-thetadot2[MQValue] = thetadot2[ThreeLinkSys]
-thetadot3[MQValue] = thetadot3[ThreeLinkSys]
-MM11[ThreeLinkSys] = MM11[MQValue]
-MM12[ThreeLinkSys] = MM12[MQValue]
-MM13[ThreeLinkSys] = MM13[MQValue]
-MM21[ThreeLinkSys] = MM21[MQValue]
-MM22[ThreeLinkSys] = MM22[MQValue]
-MM23[ThreeLinkSys] = MM23[MQValue]
-MM31[ThreeLinkSys] = MM31[MQValue]
-MM32[ThreeLinkSys] = MM32[MQValue]
-MM33[ThreeLinkSys] = MM33[MQValue]
-end
-"END OF THE PROGRAMME.
-)";
 
 TEST(Thesis, ThreeLinkSys) {
   auto p = system_file(kThreeLinkSys, "threelinksys.t");
@@ -459,26 +374,26 @@ TEST(Thesis, ThreeLinkSys) {
 }
 
 TEST(Thesis, MQValue) {
-  auto p = system_file(kMQValue, "mqvalue.t");
+  auto p = system_file(listing("MQValue.t"), "mqvalue.t");
   EXPECT_EQ(p.errors, "");
   ASSERT_EQ(p.file.systems.size(), 1u);
   const ast::System& s = p.file.systems[0];
   EXPECT_EQ(s.assignments.size(), 39u);
   EXPECT_EQ(s.values.size(), 16u);
-  // Q32's formula is on the line after '=' with a blank line between.
   EXPECT_EQ(s.assignments[36].target.name.text, "Q32");
   EXPECT_EQ(testing::tree(s.assignments[36].value),
-            "(+ (* (* (* (^ m3 3) (* 2 (sin() (+ (* 2 theta2) theta3)))) thetadot1) (^ thetadot1 "
-            "2)) (* (* 4 (cos() (+ theta2 theta3))) G))");
+            "(* (* m3 l3) (+ (* (* (* (* 2 (sin() (+ (* 2 theta2) theta3))) l2) thetadot1) "
+            "thetadot1) (* (* 4 (cos() (+ theta2 theta3))) G)))");
   EXPECT_EQ(s.assignments[28].target.name.text, "Q1");
   EXPECT_EQ(testing::tree(s.assignments[28].value), "(/ (+ (+ (+ (+ Q11 Q12) Q13) Q14) Q15) 4)");
+  // Unary minus binds looser than power: -sin(...) * ... * l3^2.
   EXPECT_EQ(testing::tree(s.assignments[23].value),
-            "(+ (* (* (* (- (sin() (* 2 (+ theta2 theta3)))) thetadot1) (^ m3 3)) thetadot2) "
-            "thetadot3)");
+            "(* (* (* (* (- (sin() (* 2 (+ theta2 theta3)))) thetadot1) m3) (^ l3 2)) "
+            "(+ thetadot2 thetadot3))");
 }
 
 TEST(Thesis, ConnectingSys) {
-  auto p = system_file(kConnectingSys, "consys.t");
+  auto p = system_file(listing("ConnectingSys.t"), "consys.t");
   EXPECT_EQ(p.errors, "");
   ASSERT_EQ(p.file.systems.size(), 1u);
   const ast::System& s = p.file.systems[0];
@@ -491,7 +406,7 @@ TEST(Thesis, ConnectingSys) {
 }
 
 TEST(Thesis, AllThreeInOneFile) {
-  auto p = system_file(std::string(kThreeLinkSys) + kMQValue + kConnectingSys);
+  auto p = system_file(listing("ThreeLinkSys.t") + listing("MQValue.t") + listing("ConnectingSys.t"));
   EXPECT_EQ(p.errors, "");
   ASSERT_EQ(p.file.systems.size(), 3u);
   EXPECT_EQ(p.file.systems[2].name.key, "connectingsys");
