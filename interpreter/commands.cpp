@@ -369,6 +369,7 @@ void CommandRunner::store() {
   }
   std::vector<std::string> names;
   for (size_t i = 0; i < cmd_.args.size(); ++i) {
+    if (ast::lower(word(i)) == "t") continue;  // time is always stored
     if (s_.model_) variable(i);  // reject unknown names now when we can
     names.push_back(word(i));
   }
@@ -409,7 +410,9 @@ void CommandRunner::simu() {
   const std::vector<int> store = store_list();
   Simulator sim(m, s_.settings_);
   s_.interrupt_ = false;
+  s_.simulating_ = true;
   Results r = sim.run(s_.run_state_, s_.parameters_, s_.initial_values_, req, store, &s_.interrupt_);
+  s_.simulating_ = false;
   if (!req.resume) s_.last_run_ = req;
   const bool failed = r.failure.has_value();
   std::optional<Diagnostic> failure = r.failure;
@@ -550,6 +553,7 @@ void CommandRunner::export_results() {
   const std::string file = word(0);
   std::vector<int> columns;
   for (size_t i = 1; i < cmd_.args.size(); ++i) {
+    if (ast::lower(word(i)) == ast::lower(r->time_name)) continue;  // always the first column
     const int v = variable(i);
     int column = -1;
     for (size_t c = 0; c < r->variables.size(); ++c)

@@ -8,6 +8,8 @@
 namespace clyde::interp {
 
 void fuse_sin_cos(std::vector<Instr>& code);
+void fuse_multiply_add(std::vector<Instr>& code, const std::vector<char>& temporary,
+                       const std::vector<Mode>& modes);
 
 uint32_t SlotTable::add(double initial, Variability v) {
   initial_.push_back(initial);
@@ -39,6 +41,7 @@ void Compiler::begin_initial() {
 Tape Compiler::finish() {
   Tape t;
   fuse_sin_cos(current_);
+  fuse_multiply_add(current_, temporary_, modes_);
   t.code = std::move(current_);
   current_.clear();
   current_values_.clear();
@@ -106,6 +109,8 @@ uint32_t Compiler::emit(Op op, uint32_t a, uint32_t b, uint32_t c, int arity) {
   if (auto it = values.find(key); it != values.end()) return it->second;
 
   const uint32_t dst = slots_.add(0.0, per_run ? Variability::Run : Variability::Dynamic);
+  temporary_.resize(slots_.size(), 0);
+  temporary_[dst] = 1;
   uint32_t c_field = c;
   if (is_locked(final_op)) {
     Mode m{final_op, a, b, n_roots_, final_op == Op::FloorM ? 2 : 1, statement_};
@@ -247,6 +252,64 @@ void fuse_sin_cos(std::vector<Instr>& code) {
     const Instr fused{Op::SinCos, code[si].dst, operand, 0, code[ci].dst};
     removed[std::max(si, ci)] = 1;
     code[first] = fused;
+  }
+  size_t k = 0;
+  for (size_t i = 0; i < code.size(); ++i)
+    if (!removed[i]) code[k++] = code[i];
+  code.resize(k);
+}
+
+// A product used only by the sum or difference after it becomes one
+// instruction: fewer dispatches, the same two roundings.
+void fuse_multiply_add(std::vector<Instr>& code, const std::vector<char>& temporary,
+                       const std::vector<Mode>& modes) {
+  std::vector<int> uses(temporary.size(), 0);
+  auto operands = [](const Instr& in, auto&& f) {
+    f(in.a);
+    switch (in.op) {
+      case Op::Copy: case Op::Neg: case Op::Square: case Op::Cube: case Op::Sin: case Op::Cos:
+      case Op::Tan: case Op::Asin: case Op::Acos: case Op::Atan: case Op::Sinh: case Op::Cosh:
+      case Op::Tanh: case Op::Exp: case Op::Log: case Op::Log10: case Op::Sqrt: case Op::Abs:
+      case Op::Sign: case Op::Floor: case Op::Not: case Op::SinCos: case Op::AbsM:
+      case Op::SignM: case Op::FloorM:
+        break;
+      case Op::Select: case Op::MulAdd: case Op::MulSub: case Op::SubMul:
+        f(in.b);
+        f(in.c);
+        break;
+      default: f(in.b);
+    }
+  };
+  for (const Instr& in : code)
+    operands(in, [&](uint32_t s) { if (s < uses.size()) ++uses[s]; });
+  for (const Mode& m : modes) {  // root functions read mode operands
+    if (m.a < uses.size()) uses[m.a] += 2;
+    if (m.b < uses.size()) uses[m.b] += 2;
+  }
+  std::vector<int> defined_at(temporary.size(), -1);
+  std::vector<char> removed(code.size(), 0);
+  for (size_t i = 0; i < code.size(); ++i) {
+    Instr& in = code[i];
+    if (in.op == Op::Add || in.op == Op::Sub) {
+      auto product = [&](uint32_t s) -> int {
+        if (s >= temporary.size() || !temporary[s] || uses[s] != 1 || defined_at[s] < 0) return -1;
+        return code[defined_at[s]].op == Op::Mul ? defined_at[s] : -1;
+      };
+      int p = product(in.a);
+      uint32_t other = in.b;
+      Op fused = in.op == Op::Add ? Op::MulAdd : Op::MulSub;
+      if (p < 0) {
+        p = product(in.b);
+        other = in.a;
+        fused = in.op == Op::Add ? Op::MulAdd : Op::SubMul;
+      }
+      if (p >= 0) {
+        in = Instr{fused, in.dst, code[p].a, code[p].b, other};
+        removed[p] = 1;
+      }
+    }
+    if (in.dst < defined_at.size()) defined_at[in.dst] = static_cast<int>(i);
+    if (in.op == Op::SinCos && in.c < defined_at.size()) defined_at[in.c] = static_cast<int>(i);
   }
   size_t k = 0;
   for (size_t i = 0; i < code.size(); ++i)

@@ -78,6 +78,7 @@ class Compiler {
   Key last_per_run_key_{}, last_current_key_{};    // of the last instruction emitted
   std::vector<Mode> modes_;
   int n_roots_ = 0;
+  std::vector<char> temporary_;  // per slot: a temporary made by emit()
 };
 
 }  // namespace clyde::interp

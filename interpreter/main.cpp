@@ -13,8 +13,15 @@ namespace {
 
 clyde::interp::Session* g_session = nullptr;
 
-void on_interrupt(int) {
-  if (g_session) g_session->interrupt_flag() = true;
+// Ctrl-C stops a running simulation (its results so far are kept);
+// otherwise it ends Clyde as usual.
+void on_interrupt(int sig) {
+  if (g_session && g_session->simulating()) {
+    g_session->interrupt_flag() = true;
+    return;
+  }
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
 }
 
 void usage(std::ostream& o) {

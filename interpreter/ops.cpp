@@ -11,7 +11,7 @@ std::string_view op_name(Op op) {
       "exp", "log", "log10", "sqrt", "abs", "sign", "floor",
       "atan2", "min", "max", "mod",
       "lt", "le", "gt", "ge", "eq", "ne", "and", "or", "not",
-      "select", "sincos",
+      "select", "sincos", "muladd", "mulsub", "submul",
       "lt.m", "le.m", "gt.m", "ge.m", "eq.m", "ne.m", "abs.m", "sign.m",
       "min.m", "max.m", "floor.m"};
   const auto i = static_cast<size_t>(op);

@@ -24,6 +24,8 @@ enum class Op : uint8_t {
   Select,
   // dst = sin(a), c = cos(a): one call where a tape needs both
   SinCos,
+  // Fused pairs (two roundings, as unfused): dst = a*b + c, a*b - c, c - a*b
+  MulAdd, MulSub, SubMul,
   // Discontinuous operations whose branch is locked between solver events
   // (mode index in c, see Tape): the solver locates where they switch by
   // root finding instead of stepping over the switch.

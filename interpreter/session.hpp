@@ -63,6 +63,8 @@ class Session {
   bool stopped() const { return stopped_; }
   // Set from a signal handler to stop a running simulation.
   std::atomic<bool>& interrupt_flag() { return interrupt_; }
+  // Whether a simulation is running (so that an interrupt has one to stop).
+  bool simulating() const { return simulating_; }
 
   // ---- used by the command handlers -------------------------------------
   std::ostream& out() { return out_; }
@@ -105,6 +107,7 @@ class Session {
   std::optional<Macro> defining_;
   bool stopped_ = false;
   std::atomic<bool> interrupt_{false};
+  std::atomic<bool> simulating_{false};
 };
 
 }  // namespace clyde::interp

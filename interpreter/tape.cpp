@@ -52,6 +52,9 @@ inline void execute(const Tape& tape, double* s, const double* modes_in, double*
       case Op::Not: s[in.dst] = truth(a == 0); break;
       case Op::Select: s[in.dst] = a != 0 ? s[in.b] : s[in.c]; break;
       case Op::SinCos: ::sincos(a, &s[in.dst], &s[in.c]); break;
+      case Op::MulAdd: s[in.dst] = a * s[in.b] + s[in.c]; break;
+      case Op::MulSub: s[in.dst] = a * s[in.b] - s[in.c]; break;
+      case Op::SubMul: s[in.dst] = s[in.c] - a * s[in.b]; break;
       default: {
         // Locked operations: the mode holds the branch.
         double m;
@@ -142,6 +145,7 @@ std::string disassemble(const Tape& tape) {
         break;
       case Op::Select: out << " s" << in.b << " s" << in.c; break;
       case Op::SinCos: out << " (cos to s" << in.c << ")"; break;
+      case Op::MulAdd: case Op::MulSub: case Op::SubMul: out << " s" << in.b << " s" << in.c; break;
       case Op::AbsM: case Op::SignM: case Op::FloorM: out << " m" << in.c; break;
       default:
         out << " s" << in.b;

@@ -345,11 +345,10 @@ class SystemFileParser {
   void missing_end(It at) {
     const ast::System& s = current_->system;
     const int line = source_->locate(s.offset).line;
-    current_.reset();
-    error({at,
-           concat("'END' expected (to close '", kind_text(s.kind), " ", s.name.text, "' at line ",
-                  std::to_string(line), ")"),
-           1});
+    std::string message = concat("'END' expected (to close '", kind_text(s.kind), " ",
+                                 s.name.text, "' at line ", std::to_string(line), ")");
+    current_.reset();  // s dies here
+    error({at, std::move(message), 1});
   }
 
   // `new = 1`, `end: 2`: a reserved word where a statement names its target.

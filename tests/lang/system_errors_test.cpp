@@ -152,6 +152,13 @@ TEST(SystemErrors, MissingEnd) {
             "t.t:3:1: error: 'END' expected (to close 'CONTINUOUS SYSTEM a' at line 1)\n"
             "  continuous system b\n  ^\n");
   EXPECT_EQ(dump(p.file), "continuous b\n  y = 2\n");
+  // A name too long for the short-string buffer (found by the fuzzer: the
+  // message once read the name after the system was freed).
+  EXPECT_EQ(system_errors("connecting system a_rather_long_system_name\n"),
+            "t.t:1:44: error: 'END' expected (to close 'CONNECTING SYSTEM "
+            "a_rather_long_system_name' at line 1)\n"
+            "  connecting system a_rather_long_system_name\n"
+            "                                             ^\n");
 }
 
 TEST(SystemErrors, BadHeaderSkipsToItsEnd) {
