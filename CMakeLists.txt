@@ -55,10 +55,11 @@ target_link_libraries(sundials_serial INTERFACE ${SUNDIALS_LIBRARIES})
 
 add_subdirectory(lang)
 add_subdirectory(interpreter)
+add_subdirectory(blocks)
 
 if(EXISTS ${PROJECT_SOURCE_DIR}/interpreter/main.cpp)
   add_executable(clyde interpreter/main.cpp)
-  target_link_libraries(clyde PRIVATE clyde_interp)
+  target_link_libraries(clyde PRIVATE clyde_interp clyde_blocks)
 endif()
 
 if(CLYDE_TESTS)

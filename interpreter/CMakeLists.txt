@@ -1,7 +1,19 @@
 # clyde_interp: syntax tree -> running model: checking, sorting, compiling to
 # a tape, model assembly, solvers, results, session and commands.
 file(GLOB interp_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM interp_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+list(REMOVE_ITEM interp_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp
+                                ${CMAKE_CURRENT_SOURCE_DIR}/block.cpp)
+
+# The native-block interface alone: what blocks/ links, so that blocks depend
+# on nothing else of the interpreter.
+add_library(clyde_block_api block.cpp)
+target_include_directories(clyde_block_api PUBLIC ${PROJECT_SOURCE_DIR})
+
 add_library(clyde_interp ${interp_sources})
 target_include_directories(clyde_interp PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(clyde_interp PUBLIC clyde_lang Eigen3::Eigen PRIVATE sundials_serial)
+target_link_libraries(clyde_interp PUBLIC clyde_lang clyde_block_api Eigen3::Eigen
+                                   PRIVATE sundials_serial)
+# libedit (BSD licence) for the prompt's line editing (line_reader.cpp).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
+target_link_libraries(clyde_interp PRIVATE PkgConfig::LIBEDIT)

@@ -529,6 +529,37 @@ class Checker {
 
 }  // namespace
 
+CheckedSystemPtr block_system(std::shared_ptr<Block> block, std::string name,
+                              std::string type_name) {
+  auto cs = std::make_shared<CheckedSystem>();
+  cs->source = std::make_shared<const Source>("<block " + type_name + ">", "");
+  cs->name = name;
+  cs->key = ast::lower(name);
+  cs->kind = ast::SystemKind::Continuous;
+  for (const BlockVariable& bv : block->variables()) {
+    Variable v;
+    v.name = bv.name;
+    v.key = ast::lower(bv.name);
+    v.paired = bv.paired;
+    v.output = bv.output;
+    switch (bv.kind) {
+      case BlockVarKind::Input: v.kind = VarKind::Input; break;
+      case BlockVarKind::Output: v.kind = VarKind::Computed; v.output = true; break;
+      case BlockVarKind::State: v.kind = VarKind::State; break;
+      case BlockVarKind::Derivative: v.kind = VarKind::Computed; v.derivative = true; break;
+      case BlockVarKind::Parameter: v.kind = VarKind::Parameter; break;
+      case BlockVarKind::Auxiliary: v.kind = VarKind::Computed; break;
+    }
+    if (bv.has_value || bv.kind == BlockVarKind::Parameter || bv.kind == BlockVarKind::State)
+      v.value = bv.value;
+    cs->index[v.key] = static_cast<int>(cs->vars.size());
+    if (v.kind == VarKind::State) cs->states.push_back(static_cast<int>(cs->vars.size()));
+    cs->vars.push_back(std::move(v));
+  }
+  cs->block = std::move(block);
+  return cs;
+}
+
 std::vector<CheckedSystemPtr> check_systems(std::shared_ptr<const ast::SystemFile> file,
                                             Diagnostics& diags) {
   std::vector<CheckedSystemPtr> out;

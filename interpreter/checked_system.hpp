@@ -11,6 +11,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "interpreter/block.hpp"
 #include "lang/ast.hpp"
 #include "lang/diagnostics.hpp"
 
@@ -44,8 +45,9 @@ struct Variable {
 
 struct CheckedSystem {
   std::shared_ptr<const ast::SystemFile> file;  // keeps the AST alive
-  const ast::System* ast = nullptr;
-  SourcePtr source;
+  const ast::System* ast = nullptr;             // null for a native block
+  std::shared_ptr<Block> block;                 // a native block, or null
+  SourcePtr source;                             // a block's: "<block arm>", empty text
   std::string name, key;
   ast::SystemKind kind = ast::SystemKind::Continuous;
 
@@ -71,6 +73,11 @@ using CheckedSystemPtr = std::shared_ptr<const CheckedSystem>;
 // the result and their errors added to `diags`.
 std::vector<CheckedSystemPtr> check_systems(std::shared_ptr<const ast::SystemFile> file,
                                             Diagnostics& diags);
+
+// A native block as a system named `name`: its variables become the
+// system's, with the same roles as a parsed system's.
+CheckedSystemPtr block_system(std::shared_ptr<Block> block, std::string name,
+                              std::string type_name);
 
 // Visits every name reference of an expression (for the checker and the
 // model builder).

@@ -7,12 +7,24 @@
 #include <sstream>
 
 #include "interpreter/const_eval.hpp"
+#include "interpreter/frequency.hpp"
 #include "interpreter/suggest.hpp"
 #include "lang/parse.hpp"
 
 namespace clyde::interp {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+std::string significant(double x, int digits = 10) {
+  std::ostringstream s;
+  s.precision(digits);
+  s << x;
+  return s.str();
+}
+
+}  // namespace
 
 const std::vector<CommandInfo>& command_table() {
   static const std::vector<CommandInfo> table = {
@@ -37,8 +49,22 @@ const std::vector<CommandInfo>& command_table() {
       {"export", "export FILE [VAR ...]",
        "write the last run's stored variables to FILE (.csv, or SIMNON's .d layout)",
        &CommandRunner::export_results},
+      {"freq", "freq VAR [T0 [T1]]",
+       "the dominant oscillation frequency of a stored variable (from T0 to T1), by mean "
+       "crossings and by spectral peak",
+       &CommandRunner::freq},
       {"list", "list [sorted | FILE]", "show the sorted statements of the model, or a system file",
        &CommandRunner::list},
+      {"let", "let NAME = EXPRESSION", "set a macro variable (used in numbers as NAME, in words as $NAME)",
+       &CommandRunner::let},
+      {"write", "write ITEM ...", "print text, numbers and the values of variables",
+       &CommandRunner::write},
+      {"for", "for NAME = FIRST to LAST [step STEP] ... next [NAME]",
+       "repeat the commands up to NEXT (in macros and command files)", nullptr},
+      {"next", "next [NAME]", "end a FOR loop", nullptr},
+      {"if", "if CONDITION goto LABEL", "jump when the condition holds (non-zero)", nullptr},
+      {"goto", "goto LABEL", "jump to LABEL (in macros and command files)", nullptr},
+      {"label", "label NAME", "a place GOTO can jump to", nullptr},
       {"help", "help [COMMAND]", "describe the commands", &CommandRunner::help},
       {"stop", "stop", "leave Clyde", &CommandRunner::stop},
   };
@@ -107,37 +133,52 @@ std::string CommandRunner::word(size_t i) {
   const ast::CommandArg& a = cmd_.args[i];
   if (a.kind == ast::CommandArg::Kind::Assignment)
     fail_arg(i, "unexpected assignment here");
-  if (a.kind == ast::CommandArg::Kind::Word && !s_.frames_.empty()) {
+  if (a.kind == ast::CommandArg::Kind::Quoted) return a.text;
+  if (!s_.frames_.empty()) {
     const auto& args = s_.frames_.back().arguments;
     if (auto it = args.find(ast::lower(a.text)); it != args.end()) return it->second;
   }
-  return a.text;
+  return expand(i, a.text);
+}
+
+// $name and ${name} in a word stand for a macro argument's text or a
+// variable's value: `export out/run$i.csv`.
+std::string CommandRunner::expand(size_t i, const std::string& text) {
+  std::string out;
+  for (size_t k = 0; k < text.size();) {
+    if (text[k] != '$') {
+      out += text[k++];
+      continue;
+    }
+    size_t b = k + 1, e;
+    const bool braced = b < text.size() && text[b] == '{';
+    if (braced) {
+      e = text.find('}', b);
+      if (e == std::string::npos) fail_arg(i, "'${' without '}' in '" + text + "'");
+      ++b;
+    } else {
+      e = b;
+      while (e < text.size() && (std::isalnum(static_cast<unsigned char>(text[e])) || text[e] == '_')) ++e;
+    }
+    const std::string name = text.substr(b, e - b);
+    if (name.empty()) fail_arg(i, "expected a name after '$' in '" + text + "'");
+    const std::string key = ast::lower(name);
+    std::optional<std::string> value;
+    if (!s_.frames_.empty())
+      if (auto it = s_.frames_.back().arguments.find(key); it != s_.frames_.back().arguments.end())
+        value = it->second;
+    if (!value)
+      if (auto it = s_.variables_.find(key); it != s_.variables_.end()) value = format_number(it->second);
+    if (!value) fail_arg(i, "'$" + name + "' names no macro argument or variable");
+    out += *value;
+    k = braced ? e + 1 : e;
+  }
+  return out;
 }
 
 double CommandRunner::value_of(const ast::Expr& e) {
   Diagnostics diags;
-  NameLookup lookup = [&](const ast::Ref& r, Diagnostics& d) -> std::optional<double> {
-    if (!r.system && !s_.frames_.empty()) {
-      const auto& args = s_.frames_.back().arguments;
-      if (auto it = args.find(r.name.key); it != args.end()) {
-        // A macro argument stands for the text it was given.
-        auto src = std::make_shared<const Source>("<argument " + r.name.text + ">", it->second);
-        Diagnostics inner;
-        auto expr = parse_expression(src, 0, static_cast<uint32_t>(it->second.size()), inner);
-        std::optional<double> v;
-        if (expr) v = evaluate_constant(*expr, src, constants_only(src, ""), inner);
-        if (v) return v;
-        d.error(src_, r.name.offset,
-                "the macro argument '" + r.name.text + "' = '" + it->second + "' is not a number",
-                r.name.length());
-        return std::nullopt;
-      }
-    }
-    d.error(src_, r.name.offset, "'" + r.name.text + "' has no value here (a command argument "
-                                 "must be a number or a constant expression)",
-            r.name.length());
-    return std::nullopt;
-  };
+  NameLookup lookup = [&](const ast::Ref& r, Diagnostics& d) { return s_.name_value(r, src_, d); };
   auto v = evaluate_constant(e, src_, lookup, diags);
   if (!v) throw UserError{diags};
   return *v;
@@ -222,6 +263,8 @@ int CommandRunner::variable(size_t i) {
 
 void CommandRunner::execute() {
   const CommandInfo* info = find_command(cmd_.verb.key);
+  if (!info->handler)
+    fail(cmd_.offset, "'" + cmd_.verb.text + "' works in macros and command files", cmd_.verb.length());
   (this->*(info->handler))();
 }
 
@@ -235,12 +278,52 @@ fs::path CommandRunner::find_system_file(const std::string& name, uint32_t offse
        static_cast<uint32_t>(name.size()));
 }
 
+// `[NAME=]BLOCK[(ARG,...)]`: a native block, named NAME (default: BLOCK),
+// made from its arguments; an argument naming a file on the search path is
+// passed as that file's path.
+CheckedSystemPtr CommandRunner::block(size_t i, const std::string& spec) {
+  std::string name, rest = spec;
+  if (auto eq = spec.find('='); eq != std::string::npos) {
+    name = spec.substr(0, eq);
+    rest = spec.substr(eq + 1);
+  }
+  std::string type_text = rest;
+  std::vector<std::string> args;
+  if (auto open = rest.find('('); open != std::string::npos) {
+    if (rest.back() != ')') fail_arg(i, "expected ')' to close the block's arguments in '" + spec + "'");
+    type_text = rest.substr(0, open);
+    std::stringstream ss(rest.substr(open + 1, rest.size() - open - 2));
+    for (std::string a; std::getline(ss, a, ',');)
+      if (!a.empty()) args.push_back(a);
+  }
+  const std::string type = ast::lower(type_text);
+  const BlockType* bt = find_block_type(type);
+  if (!bt) {
+    std::vector<std::string> names = block_type_names();
+    fail_arg(i, "no block named '" + type_text + "'" + did_you_mean(type, names) + "; blocks: " +
+                    join(names, " "));
+  }
+  if (name.empty()) name = type_text;
+  for (std::string& a : args)
+    if (auto found = find_on_path(a, s_.search_path()); found && a.find('.') != std::string::npos)
+      a = found->string();
+  std::string error;
+  std::unique_ptr<Block> made = bt->make(args, error);
+  if (!made) fail_arg(i, "the block " + bt->name + " cannot be made: " + error);
+  return block_system(std::move(made), name, bt->name);
+}
+
 void CommandRunner::syst() {
   need_args(1, 1000);
   Diagnostics diags;
   std::vector<CheckedSystemPtr> systems;
   for (size_t i = 0; i < cmd_.args.size(); ++i) {
     const std::string name = word(i);
+    const bool block_spec = name.find('=') != std::string::npos || name.find('(') != std::string::npos;
+    if (block_spec || (!find_on_path(name, s_.search_path()) && find_block_type(ast::lower(name)))) {
+      systems.push_back(block(i, name));
+      continue;
+    }
     const fs::path path = find_system_file(name, cmd_.args[i].offset);
     std::string why;
     SourcePtr src = read_source_file(path.string(), why);
@@ -472,16 +555,6 @@ void CommandRunner::error() {
   s_.settings_.atol = abs;
 }
 
-namespace {
-
-std::string significant(double x, int digits = 10) {
-  std::ostringstream s;
-  s.precision(digits);
-  s << x;
-  return s.str();
-}
-
-}  // namespace
 
 void CommandRunner::disp() {
   if (cmd_.args.size() == 1 && ast::lower(word(0)) == "solver") {
@@ -578,6 +651,35 @@ void CommandRunner::export_results() {
   if (!out) fail_arg(0, "cannot write '" + file + "'");
 }
 
+void CommandRunner::freq() {
+  need_args(1, 3);
+  const Results* r = s_.results();
+  if (!r) fail(cmd_.offset, "no simulation has run yet", cmd_.verb.length());
+  const int v = variable(0);
+  int column = -1;
+  for (size_t c = 0; c < r->variables.size(); ++c)
+    if (r->variables[c] == v) column = static_cast<int>(c);
+  if (column < 0)
+    fail_arg(0, "'" + model().display_name(v) + "' was not stored in the last run");
+  const double from = cmd_.args.size() > 1 ? number(1) : r->t_start;
+  const double to = cmd_.args.size() > 2 ? number(2) : r->t_reached;
+  std::vector<double> t, y;
+  for (size_t i = 0; i < r->rows(); ++i)
+    if (r->time[i] >= from && r->time[i] <= to) {
+      t.push_back(r->time[i]);
+      y.push_back(r->at(i, static_cast<size_t>(column)));
+    }
+  std::string why;
+  auto f = dominant_frequency(t, y, why);
+  if (!f) fail_arg(0, why);
+  const double two_pi = 2 * 3.14159265358979323846;
+  s_.out() << "freq " << r->names[static_cast<size_t>(column)] << ": "
+           << significant(f->crossings_omega, 6) << " rad/s (" << significant(f->crossings_omega / two_pi, 6)
+           << " Hz) from " << f->crossings << " mean crossings; spectral peak "
+           << significant(f->spectrum_omega, 6) << " rad/s (" << significant(f->spectrum_omega / two_pi, 6)
+           << " Hz)\n";
+}
+
 void CommandRunner::list() {
   need_args(0, 1);
   if (cmd_.args.empty() || ast::lower(word(0)) == "sorted") {
@@ -610,6 +712,45 @@ void CommandRunner::help() {
   std::vector<std::string> names;
   for (const CommandInfo& c : command_table()) names.emplace_back(c.name);
   fail_arg(0, "no command '" + name + "'" + did_you_mean(name, names));
+}
+
+void CommandRunner::let() {
+  const std::string_view rest = std::string_view(src_->text()).substr(cmd_.rest_offset, cmd_.end - cmd_.rest_offset);
+  const size_t eq = rest.find('=');
+  std::string name(eq == std::string_view::npos ? rest : rest.substr(0, eq));
+  while (!name.empty() && std::isspace(static_cast<unsigned char>(name.back()))) name.pop_back();
+  while (!name.empty() && std::isspace(static_cast<unsigned char>(name.front()))) name.erase(name.begin());
+  bool ok = !name.empty() && (std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_');
+  for (char c : name) ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
+  if (!ok || eq == std::string_view::npos) fail(cmd_.rest_offset, "expected LET name = expression");
+  Diagnostics diags;
+  auto expr = parse_expression(src_, cmd_.rest_offset + static_cast<uint32_t>(eq + 1), cmd_.end, diags);
+  if (!expr) throw UserError{diags};
+  s_.variables_[ast::lower(name)] = value_of(*expr);
+}
+
+void CommandRunner::write() {
+  std::string line;
+  for (size_t i = 0; i < cmd_.args.size(); ++i) {
+    const ast::CommandArg& a = cmd_.args[i];
+    std::string item;
+    if (a.kind == ast::CommandArg::Kind::Quoted) {
+      item = a.text;
+    } else {
+      // A word that is a number, an expression or a variable is shown as
+      // its value; any other word as it is.
+      Diagnostics quiet;
+      auto expr = parse_expression(src_, a.offset, a.end, quiet);
+      std::optional<double> v;
+      if (expr)
+        v = evaluate_constant(*expr, src_,
+                              [&](const ast::Ref& r, Diagnostics& d) { return s_.name_value(r, src_, d); },
+                              quiet);
+      item = v ? significant(*v) : word(i);
+    }
+    line += (line.empty() ? "" : " ") + item;
+  }
+  s_.out() << line << '\n';
 }
 
 void CommandRunner::stop() {

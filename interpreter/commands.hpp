@@ -16,7 +16,7 @@ struct CommandInfo {
   std::string_view name;
   std::string_view usage;
   std::string_view summary;
-  void (CommandRunner::*handler)();
+  void (CommandRunner::*handler)();  // null: control flow, run by the session
 };
 
 const std::vector<CommandInfo>& command_table();
@@ -39,8 +39,11 @@ class CommandRunner {
   void error();
   void disp();
   void export_results();
+  void freq();
   void list();
   void help();
+  void let();
+  void write();
   void stop();
 
  private:
@@ -51,6 +54,7 @@ class CommandRunner {
 
   // Argument access, with macro arguments substituted.
   std::string word(size_t i);
+  std::string expand(size_t i, const std::string& text);
   double number(size_t i);
   double value_of(const ast::Expr& e);
   // A variable named by argument i (`x`, `x[sys]`), or by an assignment's target.
@@ -61,6 +65,7 @@ class CommandRunner {
   void set_values(bool parameters);
   void show_value(int var);
   std::filesystem::path find_system_file(const std::string& name, uint32_t offset);
+  CheckedSystemPtr block(size_t arg, const std::string& spec);
   std::vector<int> store_list();
 
   Session& s_;

@@ -317,6 +317,11 @@ void fuse_multiply_add(std::vector<Instr>& code, const std::vector<char>& tempor
   code.resize(k);
 }
 
+void Compiler::call(uint32_t index, const std::vector<uint32_t>& writes) {
+  (initial_phase_ ? per_run_ : current_).push_back({Op::Call, 0, 0, 0, index});
+  for (uint32_t w : writes) slots_.variability(w) = Variability::Dynamic;
+}
+
 void Compiler::assign(uint32_t target, const ast::Expr& expr, const Resolve& resolve,
                       uint32_t statement) {
   resolve_ = &resolve;

@@ -53,6 +53,10 @@ class Compiler {
   void assign(uint32_t target, const ast::Expr& expr, const Resolve& resolve,
               uint32_t statement);
 
+  // A unit of a native block: `call` indexes the model's call table; the
+  // written slots become dynamic.
+  void call(uint32_t call, const std::vector<uint32_t>& writes);
+
   Tape finish();          // the tape started by begin()
   Tape take_per_run();    // everything hoisted so far, in dependency order
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "blocks/registry.hpp"
 #include "interpreter/session.hpp"
 
 namespace {
@@ -61,6 +62,7 @@ int main(int argc, char** argv) {
     }
   }
 
+  clyde::blocks::register_all();
   clyde::interp::Session session(std::cout, std::cerr);
   g_session = &session;
   std::signal(SIGINT, on_interrupt);

@@ -50,12 +50,21 @@ std::string Model::display_name(int variable) const {
 
 std::string Model::statement_place(int statement) const {
   const Statement& s = statements_[statement];
+  if (!s.ast) return "block " + systems_[s.system]->name + ", unit " + std::to_string(s.unit);
   return place(*systems_[s.system]->source, s.ast->offset);
 }
 
 std::string Model::sorted_listing() const {
   std::ostringstream out;
   auto text = [&](const Statement& s) {
+    if (!s.ast) {
+      std::string written;
+      for (uint32_t w : s.writes)
+        for (size_t v = 0; v < variables_.size(); ++v)
+          if (variables_[v].slot == w && variables_[v].system == s.system)
+            written += (written.empty() ? "" : " ") + variables_[v].name;
+      return systems_[s.system]->name + ": " + written;
+    }
     const Source& src = *systems_[s.system]->source;
     const ast::Expr& e = s.ast->value;
     std::string expr = src.text().substr(e.offset, e.end - e.offset);
@@ -117,13 +126,16 @@ class ModelBuilder {
   }
 
   void unique_system_names() {
+    auto offset = [&](size_t i) { return sys(i).ast ? sys(i).ast->name.offset : 0u; };
     for (size_t i = 0; i < m_->systems_.size(); ++i)
       for (size_t j = 0; j < i; ++j)
         if (sys(i).key == sys(j).key) {
-          diags_.error(sys(i).source, sys(i).ast->name.offset,
-                       "a second system named '" + sys(i).name + "' (the first is at " +
-                           place(*sys(j).source, sys(j).ast->name.offset) + ")",
-                       sys(i).ast->name.length());
+          diags_.error(sys(i).source, offset(i),
+                       "a second system named '" + sys(i).name + "' (the first is " +
+                           (sys(j).ast ? "at " + place(*sys(j).source, offset(j))
+                                       : sys(j).source->name()) +
+                           "); name one of them in syst as NAME=...",
+                       static_cast<uint32_t>(sys(i).name.size()));
         }
   }
 
@@ -203,9 +215,39 @@ class ModelBuilder {
     st.ast = a;
     st.variable = variable;
     st.target = m_->variables_[variable].slot;
+    st.writes = {st.target};
     st.discrete = discrete_of(s);
     st.initial = initial;
     m_->statements_.push_back(st);
+  }
+
+  // Each unit of a native block is a statement writing several slots.
+  void add_block(int s) {
+    const CheckedSystem& cs = sys(s);
+    BlockInstance bi;  // its slots are bound once connections have aliased inputs
+    bi.block = cs.block;
+    bi.system = s;
+    const int b = static_cast<int>(m_->blocks_.size());
+    m_->blocks_.push_back(std::move(bi));
+    const auto& units = cs.block->units();
+    for (size_t u = 0; u < units.size(); ++u) {
+      Statement st;
+      st.system = s;
+      st.block = b;
+      st.unit = static_cast<int>(u);
+      for (int w : units[u].writes) st.writes.push_back(slot_of(s, w));
+      st.target = st.writes.empty() ? 0 : st.writes[0];
+      st.variable = units[u].writes.empty() ? -1 : m_->system_vars_[s][units[u].writes[0]];
+      m_->statements_.push_back(st);
+    }
+  }
+
+  void bind_block_slots() {
+    for (BlockInstance& bi : m_->blocks_) {
+      bi.slots.clear();
+      for (size_t v = 0; v < sys(bi.system).vars.size(); ++v)
+        bi.slots.push_back(slot_of(bi.system, static_cast<int>(v)));
+    }
   }
 
   // The variable `ref` names from a connecting system (x[sys]); reports and
@@ -244,6 +286,10 @@ class ModelBuilder {
     for (size_t si = 0; si < m_->systems_.size(); ++si) {
       const int s = static_cast<int>(si);
       const CheckedSystem& cs = sys(s);
+      if (cs.block) {
+        add_block(s);
+        continue;
+      }
       for (const ast::Assignment* a : cs.initial)
         add_statement(s, a, m_->system_vars_[s][cs.find(a->target.name.key)], true);
       for (const ast::Assignment* a : cs.dynamic)
@@ -342,8 +388,15 @@ class ModelBuilder {
 
   void resolve_reads() {
     reads_.resize(m_->statements_.size());
+    bind_block_slots();
     for (size_t i = 0; i < m_->statements_.size(); ++i) {
       const Statement& st = m_->statements_[i];
+      if (!st.ast) {
+        // Block inputs read through their (possibly aliased) slots.
+        const BlockInstance& bi = m_->blocks_[st.block];
+        for (int r : sys(st.system).block->units()[st.unit].reads) reads_[i].push_back(bi.slots[r]);
+        continue;
+      }
       for_each_ref(st.ast->value, [&](const ast::Ref& r) {
         const int64_t slot = slot_for(st, r);
         if (slot >= 0) reads_[i].push_back(static_cast<uint32_t>(slot));
@@ -353,7 +406,8 @@ class ModelBuilder {
 
   bool sort_group(const std::vector<int>& group, std::vector<int>& order) {
     std::unordered_map<uint32_t, int> writer;  // slot -> position in group
-    for (size_t g = 0; g < group.size(); ++g) writer[m_->statements_[group[g]].target] = static_cast<int>(g);
+    for (size_t g = 0; g < group.size(); ++g)
+      for (uint32_t w : m_->statements_[group[g]].writes) writer[w] = static_cast<int>(g);
     std::vector<std::vector<int>> deps(group.size());
     for (size_t g = 0; g < group.size(); ++g)
       for (uint32_t slot : reads_[group[g]])
@@ -373,18 +427,24 @@ class ModelBuilder {
     for (size_t i = 0; i <= cycle.size(); ++i) {
       const Statement& st = m_->statements_[group[cycle[i % cycle.size()]]];
       if (i) chain += " -> ";
-      chain += m_->display_name(st.variable);
+      chain += st.variable >= 0 ? m_->display_name(st.variable) : sys(st.system).name;
       if (i == cycle.size()) break;
+      if (i) places += ", ";
+      if (!st.ast) {
+        places += "block " + sys(st.system).name;
+        last_file.clear();
+        continue;
+      }
       const Source& src = *sys(st.system).source;
       const int line = src.locate(st.ast->offset).line;
-      if (i) places += ", ";
       places += (src.name() == last_file ? std::string() : src.name()) + ":" + std::to_string(line);
       last_file = src.name();
     }
     const Statement& first = m_->statements_[group[cycle[0]]];
-    auto& e = diags_.error(sys(first.system).source, first.ast->target.name.offset,
-                           "algebraic loop: " + chain + " (" + places + ")",
-                           first.ast->target.name.length());
+    const uint32_t offset = first.ast ? first.ast->target.name.offset : 0;
+    const uint32_t length = first.ast ? first.ast->target.name.length() : 1;
+    auto& e = diags_.error(sys(first.system).source, offset,
+                           "algebraic loop: " + chain + " (" + places + ")", length);
     diags_.note(e, nullptr, 0,
                 "each of these needs the one before it at the same instant, with no state in "
                 "between; break the loop with a state (e.g. a fast first-order lag) or solve "
@@ -404,7 +464,8 @@ class ModelBuilder {
   void mark_rhs() {
     m_->in_rhs_.assign(m_->statements_.size(), 0);
     std::unordered_map<uint32_t, int> writer;
-    for (int i : m_->order_) writer[m_->statements_[i].target] = i;
+    for (int i : m_->order_)
+      for (uint32_t w : m_->statements_[i].writes) writer[w] = i;
     std::vector<uint32_t> work(m_->derivative_slots_.begin(), m_->derivative_slots_.end());
     while (!work.empty()) {
       const uint32_t slot = work.back();
@@ -421,8 +482,20 @@ class ModelBuilder {
   void compile() {
     mark_rhs();
     Compiler c(slots_);
+    std::vector<int> call_of(m_->statements_.size(), -1);
+    for (size_t i = 0; i < m_->statements_.size(); ++i) {
+      const Statement& st = m_->statements_[i];
+      if (st.ast) continue;
+      BlockInstance& bi = m_->blocks_[st.block];
+      call_of[i] = static_cast<int>(m_->calls_.size());
+      m_->calls_.push_back({bi.block.get(), st.unit, bi.slots.data()});
+    }
     auto assign = [&](int i) {
       const Statement& st = m_->statements_[i];
+      if (!st.ast) {
+        c.call(static_cast<uint32_t>(call_of[i]), st.writes);
+        return;
+      }
       Compiler::Resolve resolve = [&](const ast::Ref& r) {
         return static_cast<uint32_t>(slot_for(st, r));
       };
@@ -450,6 +523,8 @@ class ModelBuilder {
       m_->events_.push_back({d, c.finish()});
     }
     m_->per_run_ = c.take_per_run();
+    for (Tape* t : {&m_->per_run_, &m_->rhs_, &m_->rest_}) t->calls = &m_->calls_;
+    for (EventSegment& seg : m_->events_) seg.tape.calls = &m_->calls_;
     m_->modes_ = c.modes();
     m_->n_roots_ = c.root_count();
     m_->initial_slots_ = slots_.initial_values();

@@ -29,14 +29,25 @@ struct ModelVariable {
   double default_value = 0;
 };
 
-// An assignment of some system, in the global order.
+// An assignment of some system, or a unit of work of a native block, in the
+// global order.
 struct Statement {
   int system = -1;
-  const ast::Assignment* ast = nullptr;
-  uint32_t target = 0;    // slot
-  int variable = -1;      // ModelVariable written
+  const ast::Assignment* ast = nullptr;  // null for a block unit
+  uint32_t target = 0;    // slot (the first of `writes` for a block unit)
+  int variable = -1;      // ModelVariable written (the first, for a block unit)
   int discrete = -1;      // index into Model::discrete, or -1 (continuous)
   bool initial = false;   // INITIAL section
+  int block = -1;         // index into Model::blocks() for a block unit
+  int unit = -1;          // the unit of that block
+  std::vector<uint32_t> writes;  // every slot written
+};
+
+// A native block in the model, with the slot of each of its variables.
+struct BlockInstance {
+  std::shared_ptr<Block> block;
+  int system = -1;
+  std::vector<uint32_t> slots;
 };
 
 struct DiscreteSystem {
@@ -86,6 +97,9 @@ class Model {
   // Discrete state variables (for initial values).
   const std::vector<int>& discrete_state_variables() const { return discrete_vars_; }
 
+  const std::vector<BlockInstance>& blocks() const { return blocks_; }
+  const std::vector<BlockCall>& calls() const { return calls_; }
+
   const Tape& per_run() const { return per_run_; }  // parameters -> derived constants
   const Tape& rhs() const { return rhs_; }          // what derivatives and roots need
   const Tape& rest() const { return rest_; }        // everything else continuous
@@ -122,6 +136,8 @@ class Model {
   std::vector<EventSegment> events_;
   std::vector<Mode> modes_;
   int n_roots_ = 0;
+  std::vector<BlockInstance> blocks_;
+  std::vector<BlockCall> calls_;  // the tapes' Op::Call targets
 };
 
 using ModelPtr = std::shared_ptr<const Model>;

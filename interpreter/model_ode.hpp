@@ -9,6 +9,7 @@
 #include <limits>
 #include <vector>
 
+#include "interpreter/block.hpp"
 #include "interpreter/integrator.hpp"
 #include "interpreter/model.hpp"
 #include "interpreter/simulator.hpp"
@@ -65,9 +66,13 @@ class ModelOde final : public OdeProblem {
 // Writes every parameter's current value (set or default) into the slots.
 void set_parameters(const Model& m, RunState& st, const Overrides& parameters);
 
+// Evaluates what depends on parameters only: the per-run tape, and each
+// block's start(). Returns "" or why the run cannot begin.
+std::string start_run(const Model& m, RunState& st);
+
 // Prepares a fresh run state: slots with defaults, the given parameter
-// values, initial values, and the per-run tape evaluated.
-void prepare_run(const Model& m, RunState& st, const Overrides& parameters,
-                 const Overrides& initial_values, double t0);
+// values, initial values, then start_run(). Returns "" or an error.
+std::string prepare_run(const Model& m, RunState& st, const Overrides& parameters,
+                        const Overrides& initial_values, double t0);
 
 }  // namespace clyde::interp

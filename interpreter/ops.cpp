@@ -13,7 +13,7 @@ std::string_view op_name(Op op) {
       "lt", "le", "gt", "ge", "eq", "ne", "and", "or", "not",
       "select", "sincos", "muladd", "mulsub", "submul",
       "lt.m", "le.m", "gt.m", "ge.m", "eq.m", "ne.m", "abs.m", "sign.m",
-      "min.m", "max.m", "floor.m"};
+      "min.m", "max.m", "floor.m", "call"};
   const auto i = static_cast<size_t>(op);
   return i < names.size() ? names[i] : "?";
 }

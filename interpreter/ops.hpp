@@ -30,7 +30,8 @@ enum class Op : uint8_t {
   // (mode index in c, see Tape): the solver locates where they switch by
   // root finding instead of stepping over the switch.
   LtM, LeM, GtM, GeM, EqM, NeM, AbsM, SignM, MinM, MaxM, FloorM,
-  // dst = call block c (native systems)
+  // run native block call c (Tape::calls)
+  Call,
   Count
 };
 

@@ -81,6 +81,13 @@ class Session {
   // Runs commands in order; returns false if any failed (reported). Without
   // keep_going it stops at the first failure.
   bool execute_all(const std::shared_ptr<const ast::CommandFile>& file, bool keep_going);
+  // Runs a macro body or command file with the macro control flow (LABEL,
+  // GOTO, IF ... GOTO, FOR ... NEXT). Without keep_going the first error is
+  // thrown; with it each error is reported and the next command runs.
+  bool run_body(const std::vector<CommandRef>& body, bool keep_going);
+  // The value of a name in a command's expression: a macro argument, a
+  // macro variable (LET, FOR), or a model variable's current value.
+  std::optional<double> name_value(const ast::Ref& ref, const SourcePtr& src, Diagnostics& diags);
   // Runs one command; throws UserError.
   void execute(const CommandRef& ref);
   void call_macro(const Macro& macro, const CommandRef& call);
@@ -102,6 +109,7 @@ class Session {
   std::optional<Results> results_;
   RunState run_state_;
   std::map<std::string, Macro> macros_;
+  std::map<std::string, double> variables_;  // LET and FOR, by lower-case name
   std::vector<Frame> frames_;
   // A macro definition being read (between MACRO and END).
   std::optional<Macro> defining_;

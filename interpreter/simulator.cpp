@@ -59,7 +59,7 @@ class Run {
       set_parameters(m_, st_, parameters);
     } else {
       t_ = req_.t0;
-      prepare_run(m_, st_, parameters, initial_values, t_);
+      start_error_ = prepare_run(m_, st_, parameters, initial_values, t_);
     }
     t_end_ = req_.t1;
     dt_ = req_.dt > 0 ? req_.dt : (t_end_ - t_) / 1000;
@@ -70,8 +70,8 @@ class Run {
     y_.resize(m_.state_slots().size());
     for (size_t i = 0; i < y_.size(); ++i) y_[i] = st_.slots[m_.state_slots()[i]];
     st_.slots[m_.time_slot()] = t_;
-    if (resume) run(m_.per_run(), st_.slots.data(), st_.modes.data());
-    update_modes({});
+    if (resume) start_error_ = start_run(m_, st_);
+    if (start_error_.empty()) update_modes({});
   }
 
   // Re-evaluates every mode at (t_, y_); `forced` holds the values decided
@@ -142,6 +142,22 @@ class Run {
     std::vector<Diagnostic> notes;
     for (int i : m_.order()) {
       const Statement& st = m_.statements()[i];
+      if (!st.ast) {  // a block unit: name what it wrote
+        std::string bad;
+        for (uint32_t w : st.writes)
+          if (!std::isfinite(slots[w]))
+            for (size_t v = 0; v < m_.variables().size(); ++v)
+              if (m_.variables()[v].slot == w && m_.variables()[v].system == st.system)
+                bad += (bad.empty() ? "" : ", ") + m_.qualified_name(static_cast<int>(v)) + " = " +
+                       number(slots[w]);
+        if (bad.empty()) continue;
+        Diagnostic n;
+        n.severity = Severity::Note;
+        n.message = "the block " + m_.systems()[st.system]->name + " computed " + bad;
+        notes.push_back(n);
+        if (notes.size() >= 3) break;
+        continue;
+      }
       if (std::isfinite(slots[st.target])) continue;
       const CheckedSystem& sys = *m_.systems()[st.system];
       std::string operands;
@@ -216,6 +232,10 @@ class Run {
   void simulate() {
     if (settings_.step == 0 && is_fixed_step(settings_.method)) settings_.step = dt_;
     r_.settings = settings_;
+    if (!start_error_.empty()) {
+      fail(start_error_, {});
+      return;
+    }
     const bool fresh = !(req_.resume && st_.valid);
     if (fresh && !m_.discrete().empty() && any_due() && !sample()) {
       record();
@@ -323,6 +343,7 @@ class Run {
   std::unique_ptr<Integrator> integrator_;
   std::vector<double> y_;
   double t_ = 0, t_start_ = 0, t_end_ = 0, dt_ = 0;
+  std::string start_error_;  // a block refused to start
   Results r_;
 };
 
@@ -337,8 +358,18 @@ void set_parameters(const Model& m, RunState& st, const Overrides& parameters) {
   }
 }
 
-void prepare_run(const Model& m, RunState& st, const Overrides& parameters,
-                 const Overrides& initial_values, double t0) {
+std::string start_run(const Model& m, RunState& st) {
+  run(m.per_run(), st.slots.data(), st.modes.data());
+  for (const BlockInstance& b : m.blocks()) {
+    BlockValues values(st.slots.data(), b.slots.data());
+    std::string error = b.block->start(values);
+    if (!error.empty()) return m.systems()[b.system]->name + ": " + error;
+  }
+  return "";
+}
+
+std::string prepare_run(const Model& m, RunState& st, const Overrides& parameters,
+                        const Overrides& initial_values, double t0) {
   st.slots = m.initial_slots();
   st.modes.assign(m.modes().size(), 0.0);
   st.next_sample.assign(m.discrete().size(), t0);
@@ -346,7 +377,7 @@ void prepare_run(const Model& m, RunState& st, const Overrides& parameters,
   for (const auto& [v, value] : initial_values) st.slots[m.variables()[v].slot] = value;
   set_parameters(m, st, parameters);
   st.slots[m.time_slot()] = t0;
-  run(m.per_run(), st.slots.data(), st.modes.data());
+  return start_run(m, st);
 }
 
 Results Simulator::run(RunState& state, const Overrides& parameters,

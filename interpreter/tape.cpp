@@ -1,5 +1,7 @@
 #include "interpreter/tape.hpp"
 
+#include "interpreter/block.hpp"
+
 #include <cmath>
 #include <sstream>
 
@@ -12,6 +14,12 @@ inline void execute(const Tape& tape, double* s, const double* modes_in, double*
   for (const Instr& in : tape.code) {
     const double a = s[in.a];
     switch (in.op) {
+      case Op::Call: {
+        const BlockCall& call = (*tape.calls)[in.c];
+        BlockValues values(s, call.slots);
+        call.block->evaluate(call.unit, values);
+        break;
+      }
       case Op::Copy: s[in.dst] = a; break;
       case Op::Add: s[in.dst] = a + s[in.b]; break;
       case Op::Sub: s[in.dst] = a - s[in.b]; break;
@@ -146,6 +154,7 @@ std::string disassemble(const Tape& tape) {
       case Op::Select: out << " s" << in.b << " s" << in.c; break;
       case Op::SinCos: out << " (cos to s" << in.c << ")"; break;
       case Op::MulAdd: case Op::MulSub: case Op::SubMul: out << " s" << in.b << " s" << in.c; break;
+      case Op::Call: out << " (block call " << in.c << ")"; break;
       case Op::AbsM: case Op::SignM: case Op::FloorM: out << " m" << in.c; break;
       default:
         out << " s" << in.b;

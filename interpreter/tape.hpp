@@ -28,8 +28,19 @@ struct Mode {
   uint32_t where;    // index into the model's statement table (for reports)
 };
 
+class Block;
+
+// What an Op::Call instruction runs: a unit of a native block, with the
+// slots of the block's variables.
+struct BlockCall {
+  Block* block = nullptr;
+  int unit = 0;
+  const uint32_t* slots = nullptr;
+};
+
 struct Tape {
   std::vector<Instr> code;
+  const std::vector<BlockCall>* calls = nullptr;  // owned by the model
   size_t size() const { return code.size(); }
   bool empty() const { return code.empty(); }
 };

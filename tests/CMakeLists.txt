@@ -22,7 +22,7 @@ endfunction()
 clyde_test_folder(lang clyde_lang)
 clyde_test_folder(interp clyde_interp)
 clyde_test_folder(model clyde_test_support)
-clyde_test_folder(thesis clyde_interp clyde_test_support)
+clyde_test_folder(thesis clyde_interp clyde_blocks clyde_test_support)
 
 # End-to-end: every case in e2e/cases with a golden file runs through the
 # clyde binary.
@@ -59,10 +59,28 @@ if(CLYDE_BENCH)
   # come from running it alone.
   add_test(NAME bench.three_link COMMAND three_link_bench --benchmark_min_time=0.01)
   set_tests_properties(bench.three_link PROPERTIES LABELS bench)
+  add_executable(arm_bench bench/arm_bench.cpp blocks/support/random_chain.cpp)
+  target_link_libraries(arm_bench PRIVATE clyde_blocks_arm benchmark::benchmark)
+  add_test(NAME bench.arm COMMAND arm_bench --benchmark_min_time=0.01)
+  set_tests_properties(bench.arm PROPERTIES LABELS bench)
 endif()
 
 if(CLYDE_FUZZ)
   add_executable(parse_fuzz fuzz/parse_fuzz.cpp)
   target_link_libraries(parse_fuzz PRIVATE clyde_interp)
   target_link_options(parse_fuzz PRIVATE -fsanitize=fuzzer)
+endif()
+
+clyde_test_folder(blocks clyde_blocks_arm clyde_test_support)
+
+# The prompt's line editing, typed at through a pseudo-terminal (forkpty:
+# libutil): line_reader_demo reads lines with LineReader and echoes them.
+add_executable(line_reader_demo repl/line_reader_demo.cpp)
+target_link_libraries(line_reader_demo PRIVATE clyde_interp)
+clyde_test_folder(repl clyde_interp util)
+if(TARGET repl_tests)
+  target_compile_definitions(repl_tests PRIVATE
+    CLYDE_BINARY="$<TARGET_FILE:clyde>"
+    LINE_READER_DEMO="$<TARGET_FILE:line_reader_demo>")
+  add_dependencies(repl_tests clyde line_reader_demo)
 endif()

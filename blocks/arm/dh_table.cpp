@@ -1,0 +1,464 @@
+// Reading and writing arm tables (format in dh_table.hpp): a line splitter,
+// a constant-expression evaluator, and the mapping of columns to Link fields.
+#include "blocks/arm/dh_table.hpp"
+
+#include <array>
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <numbers>
+#include <optional>
+#include <sstream>
+
+namespace clyde::blocks::arm {
+
+namespace {
+
+// One whitespace-separated column of a line; col is 1-based.
+struct Token {
+  std::string_view text;
+  int col;
+};
+
+// --- expressions ---------------------------------------------------------------
+
+// Recursive descent, one function per precedence level:
+//   sum     = product {('+' | '-') product}
+//   product = unary {('*' | '/') unary}
+//   unary   = ('-' | '+') unary | power
+//   power   = primary ['^' unary]
+//   primary = number | "pi" | '(' sum ')'
+class Evaluator {
+ public:
+  Evaluator(std::string_view text) : s_(text) {}
+
+  // The value, or nullopt with error() and error_offset() set.
+  std::optional<double> run(std::string_view name) {
+    name_ = name;
+    const double x = sum();
+    if (failed_) return std::nullopt;
+    if (pos_ < s_.size()) {
+      fail("expected an operator (+ - * / ^) or the end of the value for '" + std::string(name_) +
+           "', found '" + std::string(s_.substr(pos_)) + "'");
+      return std::nullopt;
+    }
+    return x;
+  }
+  const std::string& error() const { return error_; }
+  std::size_t error_offset() const { return error_offset_; }
+
+ private:
+  bool at(char ch) const { return pos_ < s_.size() && s_[pos_] == ch; }
+
+  void fail(std::string message) {
+    if (failed_) return;
+    failed_ = true;
+    error_ = std::move(message);
+    error_offset_ = pos_;
+  }
+
+  double sum() {
+    double x = product();
+    while (!failed_ && (at('+') || at('-'))) {
+      const char op = s_[pos_++];
+      const double y = product();
+      x = op == '+' ? x + y : x - y;
+    }
+    return x;
+  }
+
+  double product() {
+    double x = unary();
+    while (!failed_ && (at('*') || at('/'))) {
+      const char op = s_[pos_++];
+      const double y = unary();
+      x = op == '*' ? x * y : x / y;
+    }
+    return x;
+  }
+
+  double unary() {
+    if (at('-')) {
+      ++pos_;
+      return -unary();
+    }
+    if (at('+')) {
+      ++pos_;
+      return unary();
+    }
+    return power();
+  }
+
+  double power() {
+    const double x = primary();
+    if (!failed_ && at('^')) {
+      ++pos_;
+      return std::pow(x, unary());
+    }
+    return x;
+  }
+
+  double primary() {
+    if (failed_) return 0;
+    if (pos_ >= s_.size()) {
+      fail("expected a number for '" + std::string(name_) + "', found the end of '" +
+           std::string(s_) + "'" + spacing_hint());
+      return 0;
+    }
+    const char ch = s_[pos_];
+    if (ch == '(') {
+      const std::size_t open = pos_++;
+      const double x = sum();
+      if (failed_) return 0;
+      if (!at(')')) {
+        fail("expected ')' to close the '(' at offset " + std::to_string(open + 1) + " of '" +
+             std::string(s_) + "', found " +
+             (pos_ < s_.size() ? "'" + std::string(s_.substr(pos_)) + "'" : "its end"));
+        return 0;
+      }
+      ++pos_;
+      return x;
+    }
+    if (s_.substr(pos_, 2) == "pi" &&
+        (pos_ + 2 == s_.size() || !std::isalnum(static_cast<unsigned char>(s_[pos_ + 2])))) {
+      pos_ += 2;
+      return std::numbers::pi;
+    }
+    if (std::isdigit(static_cast<unsigned char>(ch)) || ch == '.') {
+      double x = 0;
+      const auto [end, ec] = std::from_chars(s_.data() + pos_, s_.data() + s_.size(), x);
+      if (ec == std::errc()) {
+        pos_ = static_cast<std::size_t>(end - s_.data());
+        return x;
+      }
+      if (ec == std::errc::result_out_of_range) {
+        fail("the number '" + std::string(s_.substr(pos_)) + "' for '" + std::string(name_) +
+             "' is out of range");
+        return 0;
+      }
+    }
+    fail("expected a number for '" + std::string(name_) + "', found '" +
+         std::string(s_.substr(pos_)) + "'" + spacing_hint());
+    return 0;
+  }
+
+  // A column that is a lone operator is an expression written with spaces.
+  std::string spacing_hint() const {
+    if (s_.size() == 1 && std::strchr("+-*/^()", s_[0]))
+      return " (write an expression without spaces, as -0.5*0.3)";
+    return "";
+  }
+
+  std::string_view s_;
+  std::string_view name_;
+  std::size_t pos_ = 0;
+  bool failed_ = false;
+  std::string error_;
+  std::size_t error_offset_ = 0;
+};
+
+// --- the reader ------------------------------------------------------------------
+
+enum class Setting { Gravity, EndPoint, EndMass };
+
+class Reader {
+ public:
+  Reader(std::string_view file) : file_(file) {}
+
+  DhTable run(std::string_view text) {
+    int line_no = 0;
+    std::size_t start = 0;
+    while (start < text.size()) {
+      std::size_t end = text.find('\n', start);
+      if (end == std::string_view::npos) end = text.size();
+      std::string_view line = text.substr(start, end - start);
+      if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+      ++line_no;
+      read_line(line, line_no);
+      start = end + 1;
+    }
+    if (out_.chain.links.empty() && out_.errors.empty())
+      error(1, 1, "the table has no joint lines (a joint line starts with R or P)");
+    return std::move(out_);
+  }
+
+ private:
+  void error(int line, int col, const std::string& message) {
+    out_.errors.push_back(std::string(file_) + ":" + std::to_string(line) + ":" +
+                          std::to_string(col) + ": error: " + message);
+  }
+
+  static std::vector<Token> split(std::string_view line) {
+    const std::size_t comment = line.find('"');
+    if (comment != std::string_view::npos) line = line.substr(0, comment);
+    std::vector<Token> tokens;
+    std::size_t i = 0;
+    while (i < line.size()) {
+      while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+      const std::size_t b = i;
+      while (i < line.size() && line[i] != ' ' && line[i] != '\t') ++i;
+      if (i > b) tokens.push_back({line.substr(b, i - b), static_cast<int>(b) + 1});
+    }
+    return tokens;
+  }
+
+  // The value of the expression `text`, which starts at column col, as field
+  // `name`.
+  std::optional<double> value(std::string_view text, int col, std::string_view name) {
+    Evaluator e(text);
+    const std::optional<double> x = e.run(name);
+    if (!x) {
+      error(line_, col + static_cast<int>(e.error_offset()), e.error());
+      return std::nullopt;
+    }
+    if (!std::isfinite(*x)) {
+      error(line_, col, "the value for '" + std::string(name) + "' is not a finite number ('" +
+                            std::string(text) + "')");
+      return std::nullopt;
+    }
+    return x;
+  }
+
+  // Column k of the line as field `name`, or an error at the line's end.
+  std::optional<double> column(const std::vector<Token>& t, std::size_t k, std::string_view name,
+                               const char* hint = "") {
+    if (k >= t.size()) {
+      error(line_, end_col_, "expected a number for '" + std::string(name) +
+                                 "', found the end of the line" + hint);
+      return std::nullopt;
+    }
+    return value(t[k].text, t[k].col, name);
+  }
+
+  void read_line(std::string_view line, int line_no) {
+    line_ = line_no;
+    const std::size_t comment = line.find('"');
+    end_col_ = static_cast<int>(comment == std::string_view::npos ? line.size() : comment) + 1;
+    // Trailing blanks before the end or the comment do not move the column.
+    {
+      std::string_view body = line.substr(0, static_cast<std::size_t>(end_col_ - 1));
+      while (!body.empty() && (body.back() == ' ' || body.back() == '\t')) body.remove_suffix(1);
+      end_col_ = static_cast<int>(body.size()) + 1;
+    }
+    const std::vector<Token> t = split(line);
+    if (t.empty()) return;
+    const std::string_view head = t[0].text;
+    if (head == "R" || head == "P") return read_joint(t);
+    if (head == "gravity") return read_vector(t, Setting::Gravity, "gravity", out_.chain.gravity);
+    if (head == "end_point")
+      return read_vector(t, Setting::EndPoint, "end_point", out_.chain.end_point);
+    if (head == "end_mass") return read_end_mass(t);
+    if (head.size() == 1)
+      error(line_, t[0].col, "unknown joint type '" + std::string(head) +
+                                 "'; a joint is R (revolute) or P (prismatic)");
+    else
+      error(line_, t[0].col, "unknown setting '" + std::string(head) +
+                                 "'; a line starts with R, P, gravity, end_point or end_mass");
+  }
+
+  bool first_time(Setting s, const Token& head) {
+    auto& seen = seen_[static_cast<std::size_t>(s)];
+    if (seen != 0) {
+      error(line_, head.col, std::string(head.text) + " is given twice (first on line " +
+                                 std::to_string(seen) + ")");
+      return false;
+    }
+    seen = line_;
+    return true;
+  }
+
+  bool no_more(const std::vector<Token>& t, std::size_t k, std::string_view what) {
+    if (k < t.size()) {
+      error(line_, t[k].col, "unexpected '" + std::string(t[k].text) + "' after " +
+                                 std::string(what));
+      return false;
+    }
+    return true;
+  }
+
+  void read_vector(const std::vector<Token>& t, Setting s, const char* name, Eigen::Vector3d& out) {
+    if (!first_time(s, t[0])) return;
+    Eigen::Vector3d v;
+    const char* axes[3] = {" x", " y", " z"};
+    for (int k = 0; k < 3; ++k) {
+      const auto x = column(t, static_cast<std::size_t>(k) + 1, std::string(name) + axes[k]);
+      if (!x) return;
+      v[k] = *x;
+    }
+    if (no_more(t, 4, std::string("the three numbers of ") + name)) out = v;
+  }
+
+  void read_end_mass(const std::vector<Token>& t) {
+    if (!first_time(Setting::EndMass, t[0])) return;
+    const auto x = column(t, 1, "end_mass");
+    if (!x) return;
+    if (*x < 0) {
+      error(line_, t[1].col, "the end mass is " + std::string(t[1].text) + "; it cannot be negative");
+      return;
+    }
+    if (no_more(t, 2, "end_mass's value")) out_.chain.end_mass = *x;
+  }
+
+  void read_joint(const std::vector<Token>& t) {
+    static constexpr std::array<const char*, 11> kNames = {
+        "a", "alpha", "d", "theta", "mass", "cx", "cy", "cz", "Ixx", "Iyy", "Izz"};
+    std::array<double, 11> x{};
+    for (std::size_t k = 0; k < kNames.size(); ++k) {
+      const auto v = column(t, k + 1, kNames[k]);
+      if (!v) return;
+      x[k] = *v;
+    }
+    Link link;
+    link.joint = t[0].text == "R" ? Link::Joint::Revolute : Link::Joint::Prismatic;
+    link.a = x[0];
+    link.alpha = x[1];
+    link.d = x[2];
+    link.theta = x[3];
+    link.mass = x[4];
+    link.com = Eigen::Vector3d(x[5], x[6], x[7]);
+    link.inertia = Eigen::Vector3d(x[8], x[9], x[10]).asDiagonal();
+
+    // Columns of the fields a check can blame; settings default to the name.
+    std::array<int, 8> field_col{};
+    field_col[static_cast<int>(LinkField::Geometry)] = t[1].col;
+    field_col[static_cast<int>(LinkField::Mass)] = t[5].col;
+    field_col[static_cast<int>(LinkField::Com)] = t[6].col;
+    field_col[static_cast<int>(LinkField::Inertia)] = t[9].col;
+
+    std::size_t k = 12;
+    if (k < t.size() && t[k].text.find('=') == std::string_view::npos) {
+      static constexpr const char* kProducts[3] = {"Ixy", "Ixz", "Iyz"};
+      std::array<double, 3> p{};
+      for (int j = 0; j < 3; ++j) {
+        const auto v = column(t, k + static_cast<std::size_t>(j), kProducts[j],
+                              " (the off-diagonal inertias come as three: Ixy Ixz Iyz)");
+        if (!v) return;
+        p[static_cast<std::size_t>(j)] = *v;
+      }
+      link.inertia(0, 1) = link.inertia(1, 0) = p[0];
+      link.inertia(0, 2) = link.inertia(2, 0) = p[1];
+      link.inertia(1, 2) = link.inertia(2, 1) = p[2];
+      k += 3;
+    }
+
+    static constexpr std::array<const char*, 4> kSettings = {"friction", "spring", "rest", "damper"};
+    static constexpr std::array<LinkField, 4> kSettingField = {
+        LinkField::Friction, LinkField::Spring, LinkField::Rest, LinkField::Damper};
+    std::array<bool, 4> given{};
+    for (; k < t.size(); ++k) {
+      const std::string_view tok = t[k].text;
+      const std::size_t eq = tok.find('=');
+      if (eq == std::string_view::npos) {
+        error(line_, t[k].col, "expected a setting friction=, spring=, rest= or damper=, found '" +
+                                   std::string(tok) + "'");
+        return;
+      }
+      const std::string_view key = tok.substr(0, eq);
+      std::size_t s = 0;
+      while (s < kSettings.size() && key != kSettings[s]) ++s;
+      if (s == kSettings.size()) {
+        error(line_, t[k].col, "unknown setting '" + std::string(key) +
+                                   "'; a joint line takes friction=, spring=, rest= and damper=");
+        return;
+      }
+      if (given[s]) {
+        error(line_, t[k].col, std::string(kSettings[s]) + " is given twice on this line");
+        return;
+      }
+      given[s] = true;
+      const auto v = value(tok.substr(eq + 1), t[k].col + static_cast<int>(eq) + 1, kSettings[s]);
+      if (!v) return;
+      double* target[4] = {&link.friction, &link.spring, &link.rest, &link.damper};
+      *target[s] = *v;
+      field_col[static_cast<int>(kSettingField[s])] = t[k].col;
+    }
+
+    if (const auto p = check_link(link)) {
+      error(line_, field_col[static_cast<int>(p->field)],
+            "link " + std::to_string(out_.chain.links.size() + 1) + ": " + p->message);
+      return;
+    }
+    out_.chain.links.push_back(link);
+  }
+
+  std::string_view file_;
+  DhTable out_;
+  int line_ = 0;
+  int end_col_ = 1;
+  std::array<int, 3> seen_{};  // line of each setting, 0 if not yet given
+};
+
+// --- the writer --------------------------------------------------------------------
+
+std::string shortest(double x) {
+  if (x == 0) return "0";  // also -0
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, r.ptr);
+}
+
+// "k*pi/m" when it evaluates to exactly x, else the shortest decimal.
+std::string angle(double x) {
+  if (x == 0) return "0";
+  for (int m = 1; m <= 12; ++m)
+    for (int k = -4 * m; k <= 4 * m; ++k) {
+      if (k == 0) continue;
+      if ((k * std::numbers::pi) / m != x) continue;
+      std::string s = k == 1 ? "pi" : k == -1 ? "-pi" : std::to_string(k) + "*pi";
+      if (m != 1) s += "/" + std::to_string(m);
+      return s;
+    }
+  return shortest(x);
+}
+
+}  // namespace
+
+DhTable parse_dh_table(std::string_view text, std::string_view file_name) {
+  return Reader(file_name).run(text);
+}
+
+DhTable read_dh_table(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    DhTable out;
+    out.errors.push_back(path + ": error: cannot open the file (" + std::strerror(errno) + ")");
+    return out;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_dh_table(text.str(), path);
+}
+
+std::string write_dh_table(const Chain& chain) {
+  std::ostringstream out;
+  out << "\" Clyde arm table: Denavit-Hartenberg parameters and mass properties,\n"
+         "\" one joint a line from the base (format: blocks/arm/dh_table.hpp).\n";
+  const Eigen::Vector3d& g = chain.gravity;
+  out << "gravity " << shortest(g.x()) << ' ' << shortest(g.y()) << ' ' << shortest(g.z()) << '\n';
+  const Eigen::Vector3d& e = chain.end_point;
+  out << "end_point " << shortest(e.x()) << ' ' << shortest(e.y()) << ' ' << shortest(e.z())
+      << '\n';
+  out << "end_mass " << shortest(chain.end_mass) << '\n';
+  out << "\" joint a alpha d theta mass cx cy cz Ixx Iyy Izz [Ixy Ixz Iyz] [settings]\n";
+  for (const Link& l : chain.links) {
+    const bool rev = l.joint == Link::Joint::Revolute;
+    out << (rev ? 'R' : 'P') << ' ' << shortest(l.a) << ' ' << angle(l.alpha) << ' '
+        << shortest(l.d) << ' ' << angle(l.theta) << ' ' << shortest(l.mass);
+    for (int k = 0; k < 3; ++k) out << ' ' << shortest(l.com[k]);
+    for (int k = 0; k < 3; ++k) out << ' ' << shortest(l.inertia(k, k));
+    const Eigen::Matrix3d& i = l.inertia;
+    if (i(0, 1) != 0 || i(0, 2) != 0 || i(1, 2) != 0)
+      out << ' ' << shortest(i(0, 1)) << ' ' << shortest(i(0, 2)) << ' ' << shortest(i(1, 2));
+    if (l.friction != 0) out << " friction=" << shortest(l.friction);
+    if (l.spring != 0) out << " spring=" << shortest(l.spring);
+    if (l.rest != 0) out << " rest=" << (rev ? angle(l.rest) : shortest(l.rest));
+    if (l.damper != 0) out << " damper=" << shortest(l.damper);
+    out << '\n';
+  }
+  return out.str();
+}
+
+}  // namespace clyde::blocks::arm

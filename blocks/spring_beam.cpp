@@ -1,0 +1,111 @@
+#include "blocks/spring_beam.hpp"
+
+#include <cmath>
+
+namespace clyde::blocks {
+
+using interp::BlockVarKind;
+
+namespace {
+
+// Section 5.4's steel beam: E = 200 GPa, I = h^3 b / 12 = 1.667e-9 m^4,
+// rho = 1.56 kg/m, L = 0.6 m.
+constexpr double kE = 200e9, kI = 1.667e-9, kRho = 1.56, kL = 0.6, kGravity = 9.8;
+
+}  // namespace
+
+double spring_stiffness(int n, double E, double I, double L, SpringRule rule) {
+  const double parts = rule == SpringRule::Eq4_38 ? n + 1 : n;
+  return parts * E * I / L;  // eq. 4-38 / 4-38a
+}
+
+arm::Chain spring_beam_chain(int n, double E, double I, double rho, double L, double g,
+                             SpringRule rule) {
+  arm::Chain c;
+  const double l = L / n, m = rho * l, k = spring_stiffness(n, E, I, L, rule);
+  for (int i = 0; i < n; ++i) {
+    arm::Link link;
+    link.a = l;  // planar: frame i at the far end of part i, x along it
+    link.mass = m;
+    link.com = {-l / 2, 0, 0};
+    link.inertia = Eigen::Vector3d(0, m * l * l / 12, m * l * l / 12).asDiagonal();
+    link.spring = k;
+    c.links.push_back(link);
+  }
+  c.gravity = {0, -g, 0};
+  return c;
+}
+
+double first_eigenfrequency(const arm::Chain& chain) {
+  const int n = chain.joints();
+  arm::Workspace ws(chain);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  Eigen::MatrixXd m(n, n), k = Eigen::MatrixXd::Zero(n, n);
+  arm::mass_matrix(chain, ws, zero, m);
+  // Gravity's gradient by central differences (a small correction: the
+  // springs dominate).
+  Eigen::VectorXd up(n), down(n);
+  const double h = 1e-6;
+  for (int j = 0; j < n; ++j) {
+    Eigen::VectorXd q = zero;
+    q(j) = h;
+    arm::gravity_torque(chain, ws, q, up);
+    q(j) = -h;
+    arm::gravity_torque(chain, ws, q, down);
+    k.col(j) = (up - down) / (2 * h);
+    k(j, j) += chain.links[j].spring;
+  }
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> modes(0.5 * (k + k.transpose()), m);
+  return std::sqrt(modes.eigenvalues()(0));
+}
+
+SpringBeamBlock::SpringBeamBlock(int n, SpringRule rule)
+    : ArmBlock(spring_beam_chain(n, kE, kI, kRho, kL, kGravity, rule), false, false),
+      n_(n),
+      rule_(rule) {
+  auto param = [&](const char* name, double v, const char* unit, const char* doc) {
+    return add({name, BlockVarKind::Parameter, v, true, unit, doc, -1, false});
+  };
+  e_ = param("E", kE, "Pa", "Young's modulus");
+  i_ = param("I", kI, "m^4", "second moment of area");
+  rho_ = param("rho", kRho, "kg/m", "mass per unit length");
+  l_ = param("L", kL, "m", "length");
+  g_ = param("g", kGravity, "m/s^2", "gravity, along -y of the base");
+  k_ = add({"k", BlockVarKind::Auxiliary, 0, false, "N m", "spring stiffness (eq. 4-38/4-38a)", -1,
+            false});
+  omega1_ = add({"omega1", BlockVarKind::Auxiliary, 0, false, "rad/s",
+                 "first eigenfrequency linearised about the straight pose", -1, false});
+}
+
+std::string SpringBeamBlock::update_chain(interp::BlockValues& v) {
+  const double E = v.get(e_), I = v.get(i_), rho = v.get(rho_), L = v.get(l_), g = v.get(g_);
+  if (!(E > 0 && I > 0 && rho > 0 && L > 0)) return "E, I, rho and L must be positive";
+  chain_ = spring_beam_chain(n_, E, I, rho, L, g, rule_);
+  v.set(k_, spring_stiffness(n_, E, I, L, rule_));
+  v.set(omega1_, first_eigenfrequency(chain_));
+  return "";
+}
+
+std::unique_ptr<interp::Block> SpringBeamBlock::make(const std::vector<std::string>& args,
+                                                     std::string& error) {
+  int n = 2;
+  SpringRule rule = SpringRule::Eq4_38;
+  for (const std::string& a : args) {
+    if (a == "a" || a == "4-38a") {
+      rule = SpringRule::Eq4_38a;
+    } else if (a == "4-38") {
+      rule = SpringRule::Eq4_38;
+    } else {
+      char* end = nullptr;
+      const long v = std::strtol(a.c_str(), &end, 10);
+      if (*end || v < 1 || v > 4096) {
+        error = "expected the number of parts (1 to 4096) or 'a' (eq. 4-38a), not '" + a + "'";
+        return nullptr;
+      }
+      n = static_cast<int>(v);
+    }
+  }
+  return std::make_unique<SpringBeamBlock>(n, rule);
+}
+
+}  // namespace clyde::blocks
