@@ -15,7 +15,7 @@
 
 namespace clyde::interp {
 
-enum class BlockVarKind { Input, Output, State, Derivative, Parameter, Auxiliary };
+enum class BlockVarKind { Input, Output, State, Derivative, Parameter, Auxiliary, Time };
 
 struct BlockVariable {
   std::string name;

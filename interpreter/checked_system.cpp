@@ -549,11 +549,13 @@ CheckedSystemPtr block_system(std::shared_ptr<Block> block, std::string name,
       case BlockVarKind::Derivative: v.kind = VarKind::Computed; v.derivative = true; break;
       case BlockVarKind::Parameter: v.kind = VarKind::Parameter; break;
       case BlockVarKind::Auxiliary: v.kind = VarKind::Computed; break;
+      case BlockVarKind::Time: v.kind = VarKind::Time; break;
     }
     if (bv.has_value || bv.kind == BlockVarKind::Parameter || bv.kind == BlockVarKind::State)
       v.value = bv.value;
     cs->index[v.key] = static_cast<int>(cs->vars.size());
     if (v.kind == VarKind::State) cs->states.push_back(static_cast<int>(cs->vars.size()));
+    if (v.kind == VarKind::Time) cs->time_var = static_cast<int>(cs->vars.size());
     cs->vars.push_back(std::move(v));
   }
   cs->block = std::move(block);

@@ -1,5 +1,6 @@
 #include "interpreter/commands.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
@@ -8,6 +9,7 @@
 
 #include "interpreter/const_eval.hpp"
 #include "interpreter/frequency.hpp"
+#include "interpreter/import_block.hpp"
 #include "interpreter/suggest.hpp"
 #include "lang/parse.hpp"
 
@@ -43,9 +45,21 @@ const std::vector<CommandInfo>& command_table() {
        &CommandRunner::algor},
       {"error", "error [REL [ABS]]", "set or show the error tolerances of variable-step methods",
        &CommandRunner::error},
-      {"disp", "disp [VAR ... | solver | events]",
-       "show current values, the last run's solver statistics, or its events",
+      {"disp", "disp [VAR ... | solver | events | runs]",
+       "show current values, the last run's solver statistics or events, or the kept runs",
        &CommandRunner::disp},
+      {"plot", "plot VAR ... | plot Y(X)", "plot stored variables of the last run against time (or Y against X) in the current panel",
+       &CommandRunner::plot},
+      {"show", "show VAR ...", "add stored variables of the last run to the current panel, keeping its axes",
+       &CommandRunner::show},
+      {"ashow", "ashow VAR ...", "add stored variables to the current panel, scaling its axes anew",
+       &CommandRunner::ashow},
+      {"axes", "axes [h X0 X1] [v Y0 Y1]", "fix the current panel's axes (alone: automatic again)",
+       &CommandRunner::axes},
+      {"split", "split ROWS COLS [PANEL]", "lay out panels on a grid and select one (row by row)",
+       &CommandRunner::split},
+      {"text", "text ['TITLE']", "title the current panel", &CommandRunner::text},
+      {"hcopy", "hcopy FILE", "write the plot to FILE (.svg, .png or .pdf)", &CommandRunner::hcopy},
       {"export", "export FILE [VAR ...]",
        "write the last run's stored variables to FILE (.csv, or SIMNON's .d layout)",
        &CommandRunner::export_results},
@@ -55,6 +69,11 @@ const std::vector<CommandInfo>& command_table() {
        &CommandRunner::freq},
       {"list", "list [sorted | FILE]", "show the sorted statements of the model, or a system file",
        &CommandRunner::list},
+      {"save", "save FILE", "write the parameters and initial values to FILE (.par added) as PAR and INIT commands",
+       &CommandRunner::save},
+      {"get", "get FILE", "read parameters and initial values written by save", &CommandRunner::get},
+      {"import", "import FILE.csv", "add measured data as a system whose outputs are its columns, interpolated in time",
+       &CommandRunner::import},
       {"let", "let NAME = EXPRESSION", "set a macro variable (used in numbers as NAME, in words as $NAME)",
        &CommandRunner::let},
       {"write", "write ITEM ...", "print text, numbers and the values of variables",
@@ -313,12 +332,71 @@ CheckedSystemPtr CommandRunner::block(size_t i, const std::string& spec) {
   return block_system(std::move(made), name, bt->name);
 }
 
+// `[NAME=]FILE.csv`: measured data as a system named NAME (default: the
+// file's stem).
+CheckedSystemPtr CommandRunner::imported(size_t i, const std::string& spec) {
+  std::string name, file = spec;
+  if (auto eq = spec.find('='); eq != std::string::npos) {
+    name = spec.substr(0, eq);
+    file = spec.substr(eq + 1);
+  }
+  const fs::path path = find_system_file(file, cmd_.args[i].offset);
+  if (name.empty()) name = path.stem().string();
+  std::string error;
+  std::unique_ptr<Block> b = import_csv(path.string(), error);
+  if (!b) fail_arg(i, "cannot import '" + path.string() + "':\n" + error);
+  return block_system(std::move(b), name, "import " + path.filename().string());
+}
+
+bool CommandRunner::is_csv(const std::string& spec) {
+  const std::string l = ast::lower(spec);
+  return l.size() > 4 && l.compare(l.size() - 4, 4, ".csv") == 0;
+}
+
+// Makes `systems` the loaded model; parameter and initial-value settings of
+// variables that are still there (by system and name) are kept when `keep`.
+void CommandRunner::load(std::vector<CheckedSystemPtr> systems, bool keep) {
+  Diagnostics diags;
+  ModelPtr model = Model::assemble(systems, diags);
+  diags.sort_by_place();
+  if (!model) throw UserError{diags};
+  Overrides params, inits;
+  if (keep && s_.model_) {
+    for (auto [from, to] : {std::pair{&s_.parameters_, &params}, std::pair{&s_.initial_values_, &inits}})
+      for (const auto& [var, value] : *from) {
+        const ModelVariable& old = s_.model_->variables()[var];
+        const int sys = model->find_system(s_.model_->systems()[old.system]->key);
+        const int v = model->find_variable(old.key, sys);
+        if (v >= 0) (*to)[v] = value;
+      }
+  }
+  s_.systems_ = std::move(systems);
+  s_.model_ = std::move(model);
+  s_.parameters_ = std::move(params);
+  s_.initial_values_ = std::move(inits);
+  s_.run_state_ = RunState{};
+  s_.last_run_.reset();
+}
+
+void CommandRunner::import() {
+  need_args(1, 1);
+  const std::string spec = word(0);
+  if (!is_csv(spec)) fail_arg(0, "import reads a .csv file (a header row of names, time first)");
+  std::vector<CheckedSystemPtr> systems = s_.systems_;
+  systems.push_back(imported(0, spec));
+  load(std::move(systems), true);
+}
+
 void CommandRunner::syst() {
   need_args(1, 1000);
   Diagnostics diags;
   std::vector<CheckedSystemPtr> systems;
   for (size_t i = 0; i < cmd_.args.size(); ++i) {
     const std::string name = word(i);
+    if (is_csv(name)) {
+      systems.push_back(imported(i, name));
+      continue;
+    }
     const bool block_spec = name.find('=') != std::string::npos || name.find('(') != std::string::npos;
     if (block_spec || (!find_on_path(name, s_.search_path()) && find_block_type(ast::lower(name)))) {
       systems.push_back(block(i, name));
@@ -336,16 +414,7 @@ void CommandRunner::syst() {
   }
   diags.sort_by_place();
   if (diags.has_errors()) throw UserError{diags};
-  ModelPtr model = Model::assemble(systems, diags);
-  diags.sort_by_place();
-  if (!model) throw UserError{diags};
-  s_.systems_ = std::move(systems);
-  s_.model_ = std::move(model);
-  s_.parameters_.clear();
-  s_.initial_values_.clear();
-  s_.results_.reset();
-  s_.run_state_ = RunState{};
-  s_.last_run_.reset();
+  load(std::move(systems), false);
 }
 
 void CommandRunner::show_value(int v) {
@@ -499,7 +568,14 @@ void CommandRunner::simu() {
   if (!req.resume) s_.last_run_ = req;
   const bool failed = r.failure.has_value();
   std::optional<Diagnostic> failure = r.failure;
-  s_.results_ = std::move(r);
+  r.number = ++s_.run_count_;
+  for (const auto* set : {&s_.parameters_, &s_.initial_values_})
+    for (const auto& [var, value] : *set)
+      if (value != m.variables()[var].default_value)
+        r.changed.push_back(m.display_name(var) + " = " + format_number(value));
+  std::sort(r.changed.begin(), r.changed.end());
+  s_.runs_.push_back({r.number, std::make_shared<const Results>(std::move(r))});
+  if (s_.runs_.size() > Session::kKeptRuns) s_.runs_.pop_front();
   if (failed) {
     UserError e;
     Diagnostic d = *failure;
@@ -580,6 +656,18 @@ void CommandRunner::disp() {
     o << "wall time    " << significant(r->wall_seconds * 1e3, 4) << " ms\n";
     o << "status       " << (r->failure ? "failed: " + r->failure->message : std::string("completed"))
       << '\n';
+    return;
+  }
+  if (cmd_.args.size() == 1 && ast::lower(word(0)) == "runs") {
+    if (s_.runs_.empty()) s_.out() << "no runs\n";
+    for (const StoredRun& run : s_.runs_) {
+      const Results& r = *run.results;
+      s_.out() << "run " << run.number << ": " << format_number(r.t_start) << " to "
+               << format_number(r.t_reached) << ", " << method_name(r.settings.method)
+               << (r.failure ? ", failed" : "");
+      if (!r.changed.empty()) s_.out() << "; " << join(r.changed, ", ");
+      s_.out() << (run.number == s_.runs_.back().number ? "  (latest)" : "") << '\n';
+    }
     return;
   }
   if (cmd_.args.size() == 1 && ast::lower(word(0)) == "events") {
@@ -712,6 +800,67 @@ void CommandRunner::help() {
   std::vector<std::string> names;
   for (const CommandInfo& c : command_table()) names.emplace_back(c.name);
   fail_arg(0, "no command '" + name + "'" + did_you_mean(name, names));
+}
+
+// SAVE writes the current parameters and initial values as PAR and INIT
+// commands; GET runs such a file (and only such commands), all or nothing.
+void CommandRunner::save() {
+  need_args(1, 1);
+  const Model& m = model();
+  fs::path path(word(0));
+  if (!path.has_extension()) path += ".par";
+  std::ostringstream text;
+  text << "\" parameters and initial values, written by save; read them back with get\n";
+  for (size_t v = 0; v < m.variables().size(); ++v) {
+    const ModelVariable& mv = m.variables()[v];
+    const bool state = mv.kind == VarKind::State || mv.kind == VarKind::DiscreteState;
+    if (!mv.parameter && !state) continue;
+    const auto& set = mv.parameter ? s_.parameters_ : s_.initial_values_;
+    auto it = set.find(static_cast<int>(v));
+    const double value = it != set.end() ? it->second : mv.default_value;
+    text << (mv.parameter ? "par " : "init ") << m.qualified_name(static_cast<int>(v)) << ": "
+         << format_number(value) << '\n';
+  }
+  std::error_code ec;
+  if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
+  std::ofstream out(path, std::ios::binary);
+  out << text.str();
+  out.close();
+  if (!out) fail_arg(0, "cannot write '" + path.string() + "'");
+}
+
+void CommandRunner::get() {
+  need_args(1, 1);
+  model();
+  std::string name = word(0);
+  std::optional<fs::path> found = find_on_path(name, s_.search_path());
+  if (!found && !fs::path(name).has_extension()) found = find_on_path(name + ".par", s_.search_path());
+  if (!found) fail_arg(0, "cannot find '" + name + "' (nor " + name + ".par)");
+  std::string why;
+  SourcePtr src = read_source_file(found->string(), why);
+  if (!src) fail_arg(0, why);
+  Diagnostics diags;
+  auto file = std::make_shared<const ast::CommandFile>(parse_command_file(src, diags));
+  if (diags.has_errors()) throw UserError{diags};
+  for (const ast::Command& c : file->commands)
+    if (c.verb.key != "par" && c.verb.key != "init") {
+      UserError e;
+      e.diagnostics.error(src, c.offset, "a parameter file holds only PAR and INIT commands",
+                          c.verb.length());
+      throw e;
+    }
+  // All or nothing: a bad line leaves the settings as they were.
+  const Overrides params = s_.parameters_, inits = s_.initial_values_;
+  try {
+    for (size_t i = 0; i < file->commands.size(); ++i) {
+      CommandRunner r(s_, file->commands[i], src);
+      r.execute();
+    }
+  } catch (const UserError&) {
+    s_.parameters_ = params;
+    s_.initial_values_ = inits;
+    throw;
+  }
 }
 
 void CommandRunner::let() {

@@ -40,8 +40,18 @@ class CommandRunner {
   void disp();
   void export_results();
   void freq();
+  void plot();
+  void show();
+  void ashow();
+  void axes();
+  void split();
+  void text();
+  void hcopy();
   void list();
   void help();
+  void save();
+  void get();
+  void import();
   void let();
   void write();
   void stop();
@@ -66,7 +76,13 @@ class CommandRunner {
   void show_value(int var);
   std::filesystem::path find_system_file(const std::string& name, uint32_t offset);
   CheckedSystemPtr block(size_t arg, const std::string& spec);
+  CheckedSystemPtr imported(size_t arg, const std::string& spec);
+  static bool is_csv(const std::string& spec);
+  void load(std::vector<CheckedSystemPtr> systems, bool keep);
   std::vector<int> store_list();
+  std::vector<Curve> curves();
+  Gnuplot& gnuplot();
+  void draw();
 
   Session& s_;
   const ast::Command& cmd_;

@@ -486,7 +486,13 @@ struct LineReader::Impl {
       }
       const ssize_t n = ::read(m.read_fd, bytes + used, 1);
       if (n < 0) {
-        if (errno == EINTR || errno == EAGAIN || errno == EWOULDBLOCK) continue;
+        if (errno == EINTR) continue;
+        if (errno == EAGAIN || errno == EWOULDBLOCK) {
+          // Flushed by a Ctrl-C: wait again; but a terminal gone away must
+          // not make this spin.
+          if (wait_for.revents & (POLLHUP | POLLERR | POLLNVAL)) return 0;
+          continue;
+        }
         return -1;
       }
       if (n == 0) return 0;

@@ -25,6 +25,8 @@ struct Results {
   std::vector<double> time;
   std::vector<double> data;       // row-major: time.size() rows x names.size()
 
+  int number = 0;                    // the run's number in the session (1, 2, ...)
+  std::vector<std::string> changed;  // "m3 = 0.001": parameters and initial values set
   SolverSettings settings;
   SolverStats stats;
   long rhs_calls = 0;          // model right-hand-side evaluations

@@ -13,8 +13,10 @@
 #include <string>
 #include <vector>
 
+#include "interpreter/gnuplot.hpp"
 #include "interpreter/integrator.hpp"
 #include "interpreter/model.hpp"
+#include "interpreter/plot_state.hpp"
 #include "interpreter/results.hpp"
 #include "interpreter/simulator.hpp"
 #include "lang/ast.hpp"
@@ -69,7 +71,8 @@ class Session {
   // ---- used by the command handlers -------------------------------------
   std::ostream& out() { return out_; }
   const ModelPtr& model() const { return model_; }
-  const Results* results() const { return results_ ? &*results_ : nullptr; }
+  const Results* results() const { return runs_.empty() ? nullptr : runs_.back().results.get(); }
+  const std::deque<StoredRun>& runs() const { return runs_; }
   const RunState& run_state() const { return run_state_; }
   const Overrides& parameters() const { return parameters_; }
   const Overrides& initial_values() const { return initial_values_; }
@@ -106,7 +109,11 @@ class Session {
   std::vector<std::string> store_;  // names as typed (re-resolved after `syst`)
   SolverSettings settings_;
   std::optional<RunRequest> last_run_;
-  std::optional<Results> results_;
+  std::deque<StoredRun> runs_;  // the last kKeptRuns runs, oldest first
+  int run_count_ = 0;
+  static constexpr size_t kKeptRuns = 8;
+  PlotState plot_;
+  std::unique_ptr<Gnuplot> gnuplot_;  // started on the first plot
   RunState run_state_;
   std::map<std::string, Macro> macros_;
   std::map<std::string, double> variables_;  // LET and FOR, by lower-case name

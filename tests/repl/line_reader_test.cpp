@@ -7,9 +7,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <memory>
 #include <optional>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -114,7 +114,13 @@ TEST_F(LineReaderPty, SecondTabListsTheCandidates) {
   auto p = start();
   p->type("the\t\t");
   expect(*p, "thetadot1");
-  EXPECT_TRUE(std::regex_search(p->output(), std::regex("\ntheta1 +theta2 +thetadot1\r\n")))
+  // One row of the list, in columns: the words, separated by blanks only.
+  const std::string& out = p->output();
+  const size_t row = out.find("\ntheta1");
+  ASSERT_NE(row, std::string::npos) << p->printable_output();
+  std::istringstream words(out.substr(row + 1, out.find("\r\n", row) - row - 1));
+  EXPECT_EQ(std::vector<std::string>(std::istream_iterator<std::string>(words), {}),
+            (std::vector<std::string>{"theta1", "theta2", "thetadot1"}))
       << p->printable_output();
   // The prompt and the line come back under the list, and editing goes on.
   expect(*p, std::string(kPrompt) + "theta");
