@@ -9,7 +9,9 @@
 
 #include "interpreter/const_eval.hpp"
 #include "interpreter/frequency.hpp"
+#include "interpreter/help_text.hpp"
 #include "interpreter/import_block.hpp"
+#include "interpreter/progress_bar.hpp"
 #include "interpreter/suggest.hpp"
 #include "lang/parse.hpp"
 
@@ -152,7 +154,7 @@ std::string CommandRunner::word(size_t i) {
   const ast::CommandArg& a = cmd_.args[i];
   if (a.kind == ast::CommandArg::Kind::Assignment)
     fail_arg(i, "unexpected assignment here");
-  if (a.kind == ast::CommandArg::Kind::Quoted) return a.text;
+  if (a.kind == ast::CommandArg::Kind::Quoted) return expand(i, a.text);
   if (!s_.frames_.empty()) {
     const auto& args = s_.frames_.back().arguments;
     if (auto it = args.find(ast::lower(a.text)); it != args.end()) return it->second;
@@ -160,13 +162,19 @@ std::string CommandRunner::word(size_t i) {
   return expand(i, a.text);
 }
 
-// $name and ${name} in a word stand for a macro argument's text or a
-// variable's value: `export out/run$i.csv`.
+// $name and ${name} in a word or a quoted string stand for a macro
+// argument's text or a variable's value (`export out/run$i.csv`); $$ is a
+// dollar sign.
 std::string CommandRunner::expand(size_t i, const std::string& text) {
   std::string out;
   for (size_t k = 0; k < text.size();) {
     if (text[k] != '$') {
       out += text[k++];
+      continue;
+    }
+    if (k + 1 < text.size() && text[k + 1] == '$') {  // $$ is a dollar sign
+      out += '$';
+      k += 2;
       continue;
     }
     size_t b = k + 1, e;
@@ -563,7 +571,13 @@ void CommandRunner::simu() {
   Simulator sim(m, s_.settings_);
   s_.interrupt_ = false;
   s_.simulating_ = true;
-  Results r = sim.run(s_.run_state_, s_.parameters_, s_.initial_values_, req, store, &s_.interrupt_);
+  std::optional<Results> result;
+  {
+    ProgressBar bar(req.t0, req.t1);
+    sim.progress = [&](double t) { bar.update(t); };
+    result = sim.run(s_.run_state_, s_.parameters_, s_.initial_values_, req, store, &s_.interrupt_);
+  }
+  Results& r = *result;
   s_.simulating_ = false;
   if (!req.resume) s_.last_run_ = req;
   const bool failed = r.failure.has_value();
@@ -793,8 +807,13 @@ void CommandRunner::help() {
     return;
   }
   const std::string name = ast::lower(word(0));
-  if (const CommandInfo* c = find_command(name)) {
-    s_.out() << c->usage << "\n  " << c->summary << '\n';
+  if (const CommandInfo* c = find_command(name); c || name == "macro") {
+    // The command reference's own section, as docs/commands.md shows it.
+    const std::string section = help_section(name);
+    if (!section.empty())
+      s_.out() << section;
+    else
+      s_.out() << c->usage << "\n  " << c->summary << '\n';
     return;
   }
   std::vector<std::string> names;
@@ -811,10 +830,12 @@ void CommandRunner::save() {
   if (!path.has_extension()) path += ".par";
   std::ostringstream text;
   text << "\" parameters and initial values, written by save; read them back with get\n";
+  // Parameters first, then initial values.
+  for (int pass = 0; pass < 2; ++pass)
   for (size_t v = 0; v < m.variables().size(); ++v) {
     const ModelVariable& mv = m.variables()[v];
     const bool state = mv.kind == VarKind::State || mv.kind == VarKind::DiscreteState;
-    if (!mv.parameter && !state) continue;
+    if (pass == 0 ? !mv.parameter : !state) continue;
     const auto& set = mv.parameter ? s_.parameters_ : s_.initial_values_;
     auto it = set.find(static_cast<int>(v));
     const double value = it != set.end() ? it->second : mv.default_value;

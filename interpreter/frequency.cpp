@@ -39,22 +39,26 @@ std::optional<FrequencyEstimate> dominant_frequency(const std::vector<double>& t
     }
   const double mean = std::accumulate(y.begin(), y.end(), 0.0) / static_cast<double>(y.size());
 
-  // Mean crossings, each located by linear interpolation; k crossings span
-  // (k - 1) half periods.
-  std::vector<double> times;
+  // Mean crossings, each located by linear interpolation. The period comes
+  // from crossings in one direction only: a mean slightly off (a record that
+  // is not a whole number of cycles) shifts rising and falling crossings
+  // oppositely, and that shift cancels between crossings of one direction.
+  std::vector<double> up, down;
   for (size_t i = 1; i < y.size(); ++i) {
     const double a = y[i - 1] - mean, b = y[i] - mean;
-    if ((a < 0 && b >= 0) || (a > 0 && b <= 0))
-      times.push_back(t[i - 1] + (t[i] - t[i - 1]) * a / (a - b));
+    const double at = t[i - 1] + (t[i] - t[i - 1]) * a / (a - b);
+    if (a < 0 && b >= 0) up.push_back(at);
+    if (a > 0 && b <= 0) down.push_back(at);
   }
-  if (times.size() < 3) {
+  const std::vector<double>& times = up.size() >= down.size() ? up : down;
+  if (up.size() + down.size() < 3 || times.size() < 2) {
     why = "the signal crosses its mean fewer than three times: no oscillation to measure";
     return std::nullopt;
   }
   FrequencyEstimate f;
-  f.crossings = static_cast<int>(times.size());
-  const double half_period = (times.back() - times.front()) / static_cast<double>(times.size() - 1);
-  f.crossings_omega = std::numbers::pi / half_period;
+  f.crossings = static_cast<int>(up.size() + down.size());
+  const double period = (times.back() - times.front()) / static_cast<double>(times.size() - 1);
+  f.crossings_omega = 2 * std::numbers::pi / period;
 
   // The spectrum: the peak of a zero-padded FFT (treating the samples as
   // evenly spaced, as communication points are), then golden-section

@@ -5,12 +5,15 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <filesystem>
 
 #include "interpreter/commands.hpp"
 #include "interpreter/suggest.hpp"
 #include "lang/ast.hpp"
 
 namespace clyde::interp {
+
+namespace fs = std::filesystem;
 
 Gnuplot& CommandRunner::gnuplot() {
   if (!s_.gnuplot_) s_.gnuplot_ = std::make_unique<Gnuplot>();
@@ -130,6 +133,9 @@ void CommandRunner::hcopy() {
   Target target;
   target.kind = Output::File;
   target.path = word(0);
+  const fs::path dir = fs::path(target.path).parent_path();
+  std::error_code ec;
+  if (!dir.empty()) fs::create_directories(dir, ec);
   const std::string error = gnuplot().render(s_.plot_.figure(s_.runs_), target, s_.out());
   if (!error.empty()) fail_arg(0, error);
 }

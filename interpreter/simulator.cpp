@@ -23,9 +23,10 @@ std::string number(double x) {
 class Run {
  public:
   Run(const Model& m, const SolverSettings& settings, RunState& st, const RunRequest& req,
-      const std::vector<int>& store, const std::atomic<bool>* interrupt)
+      const std::vector<int>& store, const std::atomic<bool>* interrupt,
+      const std::function<void(double)>& progress)
       : m_(m), settings_(settings), st_(st), req_(req), store_(store), interrupt_(interrupt),
-        problem_(m, st, interrupt) {}
+        progress_(progress), problem_(m, st, interrupt) {}
 
   Results go(const Overrides& parameters, const Overrides& initial_values) {
     const auto wall_start = std::chrono::steady_clock::now();
@@ -279,6 +280,7 @@ class Run {
       }
       if (status == StepStatus::Reached) t_ = tout;
       if (status == StepStatus::Stopped) t_ = tstop;
+      if (progress_) progress_(t_);
       bool changed = false;
       if (status == StepStatus::Root) {
         // A model that switches again and again without time advancing
@@ -339,6 +341,7 @@ class Run {
   const RunRequest& req_;
   const std::vector<int>& store_;
   const std::atomic<bool>* interrupt_;
+  const std::function<void(double)>& progress_;
   ModelOde problem_;
   std::unique_ptr<Integrator> integrator_;
   std::vector<double> y_;
@@ -383,7 +386,7 @@ std::string prepare_run(const Model& m, RunState& st, const Overrides& parameter
 Results Simulator::run(RunState& state, const Overrides& parameters,
                        const Overrides& initial_values, const RunRequest& request,
                        const std::vector<int>& store, const std::atomic<bool>* interrupt) {
-  Run r(model_, settings_, state, request, store, interrupt);
+  Run r(model_, settings_, state, request, store, interrupt, progress);
   return r.go(parameters, initial_values);
 }
 

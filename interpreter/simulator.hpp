@@ -5,6 +5,7 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 #include <unordered_map>
 #include <vector>
 
@@ -42,6 +43,10 @@ class Simulator {
   Results run(RunState& state, const Overrides& parameters, const Overrides& initial_values,
               const RunRequest& request, const std::vector<int>& store,
               const std::atomic<bool>* interrupt = nullptr);
+
+  // Called with the time reached after every solver return (often: keep it
+  // cheap).
+  std::function<void(double t)> progress;
 
  private:
   const Model& model_;

@@ -1,6 +1,7 @@
 " Thesis Fig. 3.10: no gravity, a waist torque tau1 = 0.1 Nm, the shoulder
 " starting at theta2(0) = -1: the links fly like sticks without weight.
-" Writes out/thesis/fig3_10.csv (t, theta1..3, thetadot1..3 every 0.01 s).
+" Writes out/thesis/fig3_10.csv (t, theta1..3, thetadot1..3 every 0.01 s) and
+" out/thesis/fig3_10.svg (theta1..3 against time).
 MACRO fig3_10
 thesis_arm 0.5
 par G: 0
@@ -8,4 +9,7 @@ par torque1: 0.1
 init theta2: -1
 simu 0 10 0.01
 export out/thesis/fig3_10.csv
+plot theta1 theta2 theta3
+text 'Fig. 3.10: G = 0; tau1 = 0.1; theta2(0) = -1'
+hcopy out/thesis/fig3_10.svg
 END

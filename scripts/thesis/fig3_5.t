@@ -1,8 +1,12 @@
 " Thesis Fig. 3.5: no torques, the arm starts at rest and horizontal and falls
 " under gravity; the waist stays put, the shoulder swings down and back.
-" Writes out/thesis/fig3_5.csv (t, theta1..3, thetadot1..3 every 0.01 s).
+" Writes out/thesis/fig3_5.csv (t, theta1..3, thetadot1..3 every 0.01 s) and
+" out/thesis/fig3_5.svg (theta1..3 against time).
 MACRO fig3_5
 thesis_arm 0.5
 simu 0 10 0.01
 export out/thesis/fig3_5.csv
+plot theta1 theta2 theta3
+text 'Fig. 3.5: no torques; from rest, horizontal'
+hcopy out/thesis/fig3_5.svg
 END

@@ -1,10 +1,14 @@
 " Thesis Fig. 3.9: as Fig. 3.8 without gravity (G = 0): the waist turns
 " steadily, theta1 = 0.1 t.
-" Writes out/thesis/fig3_9.csv (t, theta1..3, thetadot1..3 every 0.01 s).
+" Writes out/thesis/fig3_9.csv (t, theta1..3, thetadot1..3 every 0.01 s) and
+" out/thesis/fig3_9.svg (theta1..3 against time).
 MACRO fig3_9
 thesis_arm 0.5
 par G: 0
 init thetadot1: 0.1
 simu 0 10 0.01
 export out/thesis/fig3_9.csv
+plot theta1 theta2 theta3
+text 'Fig. 3.9: G = 0; thetadot1(0) = 0.1'
+hcopy out/thesis/fig3_9.svg
 END

@@ -109,6 +109,24 @@ void BM_SimulateHandCoded(benchmark::State& st) {
 }
 BENCHMARK(BM_SimulateHandCoded)->Unit(benchmark::kMillisecond);
 
+// The prompt's loop: change a parameter, simulate again -- the time from
+// `par` to the end of `simu 0 10` on the thesis arm (SIMNON's default
+// tolerance 1e-6, 1001 stored points), nothing re-parsed.
+void BM_ParThenSimu(benchmark::State& st) {
+  Arm& a = arm();
+  if (!a.session.run_line("error 1e-6", "bench", 1)) std::abort();
+  double m3 = 0.5;
+  for (auto _ : st) {
+    m3 = m3 == 0.5 ? 0.4 : 0.5;
+    const std::string par = "par m3: " + std::to_string(m3);
+    if (!a.session.run_line(par, "bench", 1) || !a.session.run_line("simu 0 10", "bench", 2)) {
+      std::cerr << a.err.str();
+      std::abort();
+    }
+  }
+}
+BENCHMARK(BM_ParThenSimu)->Unit(benchmark::kMillisecond);
+
 // Collects real time per iteration to print the ratios.
 class RatioReporter : public benchmark::ConsoleReporter {
  public:

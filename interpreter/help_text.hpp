@@ -1,0 +1,17 @@
+// The command reference, docs/commands.md, compiled into Clyde so that
+// `help COMMAND` prints the same text the documentation shows.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace clyde::interp {
+
+// docs/commands.md as it was when Clyde was built.
+std::string_view commands_markdown();
+
+// The section of docs/commands.md about `command` (lower case): its heading
+// and text up to the next section, or "" when it has none.
+std::string help_section(std::string_view command);
+
+}  // namespace clyde::interp

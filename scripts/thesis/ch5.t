@@ -1,0 +1,27 @@
+" Thesis chapter 5, section 5.4: a steel beam (E = 200 GPa, I = 1.667e-9 m^4,
+" rho = 1.56 kg/m, L = 0.6 m) modelled as n rigid parts joined by n springs
+" (the first at the clamp). For each case: the spring stiffness, the first
+" eigenfrequency of the chain linearised about the straight pose, and the
+" frequency of the end point's transient after release under gravity
+" (mean crossings and spectral peak). The cantilever's first natural
+" frequency is 3.515/L^2 sqrt(EI/rho); the thesis reads 114.8, 91.4, 120.7
+" and 123.8 rad/s off its Figs. 5.3-5.6.
+MACRO ch5
+write 'cantilever, first natural frequency:' 3.515/0.6^2*sqrt(200e9*1.667e-9/1.56) 'rad/s'
+write 'n = 2, eq. 4-38 (thesis: k = 1666 N m, 114.8 rad/s)'
+beam_case 2 4-38 n2
+write 'n = 2, eq. 4-38a (thesis: k = 1111 N m, 91.4 rad/s)'
+beam_case 2 a n2a
+write 'n = 3, eq. 4-38 (thesis: 120.7 rad/s)'
+beam_case 3 4-38 n3
+write 'n = 4, eq. 4-38 (thesis: 123.8 rad/s)'
+beam_case 4 4-38 n4
+write 'convergence of the linearised frequency to the cantilever (eq. 4-38)'
+let n = 2
+label more
+syst springbeam($n)
+simu 0 1e-5 1e-5
+write 'n =' n 'omega1 =' omega1 'rad/s'
+let n = 2*n
+if n <= 64 goto more
+END
