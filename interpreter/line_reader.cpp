@@ -550,8 +550,11 @@ LineReader::LineReader(std::string program_name, std::string history_path, Compl
   el_set(m.el, EL_PROMPT, &Impl::prompt_of);
   el_set(m.el, EL_HIST, ::history, m.history);
   el_set(m.el, EL_GETCFN, &Impl::read_key);
-  el_set(m.el, EL_ADDFN, "clyde-complete", "Complete the word before the cursor", &Impl::on_complete_key);
-  el_set(m.el, EL_ADDFN, "clyde-interrupt", "Discard the line", &Impl::on_interrupt_key);
+  // The wide el_wset keeps these names as given; the narrow el_set copies
+  // them and never frees the copies.
+  el_wset(m.el, EL_ADDFN, L"clyde-complete", L"Complete the word before the cursor",
+          &Impl::on_complete_key);
+  el_wset(m.el, EL_ADDFN, L"clyde-interrupt", L"Discard the line", &Impl::on_interrupt_key);
   // Beyond libedit's emacs map (which has ^R incremental search, ^W, both
   // forms of the arrows, Home and End): Tab and Ctrl-C are ours; ^U kills
   // back to the start of the line as in bash (libedit's kills the whole

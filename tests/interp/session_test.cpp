@@ -115,6 +115,47 @@ TEST_F(SessionCommands, HelpComesFromTheCommandTable) {
   EXPECT_NE(err().find("no command 'simmu' (did you mean 'simu'?)"), std::string::npos);
 }
 
+TEST_F(SessionCommands, GetTakesAllOrNothing) {
+  write("decay.t", kDecay);
+  write("bad.par", "par k: 5\npar nosuch: 1\n");
+  write("notpar.par", "par k: 5\nsimu 0 1\n");
+  ASSERT_TRUE(run("syst decay\npar k: 3")) << err();
+  EXPECT_FALSE(run("get bad"));
+  EXPECT_NE(err().find("bad.par:2:5: error: no variable named 'nosuch'"), std::string::npos) << err();
+  EXPECT_FALSE(run("get notpar.par"));
+  EXPECT_NE(err().find("notpar.par:2:1: error: a parameter file holds only PAR and INIT commands"),
+            std::string::npos)
+      << err();
+  ASSERT_TRUE(run("par k")) << err();
+  EXPECT_EQ(out(), "k: 3\n");
+}
+
+TEST_F(SessionCommands, ImportedDataIsInterpolatedAndHeld) {
+  write("data.csv", "t,u\n0,0\n1,10\n2,0\n");
+  write("bad.csv", "t,u,u\n0,1\n0,x,2\n");
+  ASSERT_TRUE(run("syst data.csv\nsimu 0 3 0.25\n")) << err();
+  const interp::Results& r = results();
+  const int u = r.column_of("u");
+  ASSERT_GE(u, 0);
+  EXPECT_DOUBLE_EQ(r.at(1, u), 2.5);   // t = 0.25
+  EXPECT_DOUBLE_EQ(r.at(6, u), 5.0);   // t = 1.5
+  EXPECT_DOUBLE_EQ(r.at(12, u), 0.0);  // t = 3, held after the last row
+  EXPECT_FALSE(run("syst bad.csv"));
+  EXPECT_NE(err().find("bad.csv:1:5: error: a second column named 'u'"), std::string::npos) << err();
+}
+
+TEST_F(SessionCommands, LoopsAndJumpsRunInMacros) {
+  write("count.t", "MACRO count n\nlet s = 0\nfor i = 1 to n\nlet s = s + i\nnext i\n"
+                   "label twice\nlet s = 2*s\nif s < 100 goto twice\nwrite s\nEND\n");
+  ASSERT_TRUE(run("count 4")) << err();
+  EXPECT_EQ(out(), "160\n");  // 10, 20, 40, 80, 160
+  EXPECT_FALSE(run("for i = 1 to 3"));
+  EXPECT_NE(err().find("FOR without NEXT"), std::string::npos) << err();
+  write("nolabel.t", "MACRO nolabel\ngoto nowhere\nEND\n");
+  EXPECT_FALSE(run("nolabel"));
+  EXPECT_NE(err().find("no label 'nowhere' here"), std::string::npos) << err();
+}
+
 TEST_F(SessionCommands, StopEndsTheCommands) {
   write("decay.t", kDecay);
   ASSERT_TRUE(run("syst decay\nstop\nsimu 0 1"));
