@@ -71,11 +71,12 @@ ArmBlock::ArmBlock(arm::Chain chain, bool with_mq, bool joint_parameters)
   if (with_mq_) {
     for (int i = 0; i < n; ++i)
       for (int c = 0; c < n; ++c)
-        m_.push_back(add({"M" + std::to_string(i + 1) + "_" + std::to_string(c + 1),
+        m_.push_back(add({"M_" + std::to_string(i + 1) + "_" + std::to_string(c + 1),
                           BlockVarKind::Auxiliary, 0, false, "", "mass matrix entry (eq. 2-14)", -1,
                           false}));
     for (int i = 0; i < n; ++i)
-      q_bias_.push_back(add({"Q" + std::to_string(i + 1), BlockVarKind::Auxiliary, 0, false, "",
+      // Q_i, not Qi: names are case-insensitive and qi is joint i's position.
+      q_bias_.push_back(add({"Q_" + std::to_string(i + 1), BlockVarKind::Auxiliary, 0, false, "",
                              "centrifugal, Coriolis, gravity and joint terms (eq. 2-14)", -1, false}));
   }
 

@@ -20,7 +20,8 @@ namespace clyde::blocks {
 //   parameters m_i (mass; the link's inertia scales with it), b_i (viscous
 //              friction), k_i (spring), r_i (the spring's rest position),
 //              c_i (the spring's damper), gx gy gz (gravity), me (end mass)
-//   with `mq`: auxiliaries M_i_j and Q_i (eq. 2-14).
+//   with `mq`: auxiliaries M_i_j and Q_i (eq. 2-14), named with underscores
+//              (M_1_2, Q_1) since names are case-insensitive and q1 is taken.
 // The end point depends on the states only; qdd on the torques too.
 class ArmBlock : public interp::Block {
  public:

@@ -8,9 +8,12 @@ using interp::BlockVarKind;
 
 namespace {
 
-// Section 5.4's steel beam: E = 200 GPa, I = h^3 b / 12 = 1.667e-9 m^4,
-// rho = 1.56 kg/m, L = 0.6 m.
-constexpr double kE = 200e9, kI = 1.667e-9, kRho = 1.56, kL = 0.6, kGravity = 9.8;
+// Section 5.4's steel beam: E = 200 GPa, I = h^3 b / 12 with h = 0.01 m,
+// b = 0.02 m (printed rounded as 1.667e-9 m^4; the exact value gives the
+// thesis's k = 1666 and 1111 N m, the rounded one 1667), rho = 1.56 kg/m,
+// L = 0.6 m.
+constexpr double kE = 200e9, kI = 0.01 * 0.01 * 0.01 * 0.02 / 12, kRho = 1.56, kL = 0.6,
+                 kGravity = 9.8;
 
 }  // namespace
 
