@@ -8,7 +8,9 @@
 // section are copied into every section), and each block opened with
 // ```session runs as one piped session: its lines starting with "> " are the
 // commands, the other lines what Clyde prints (stdout and stderr together).
-// Numbers compare within a tolerance, everything else exactly.
+// Numbers compare within a tolerance, everything else exactly. A line
+// `<!-- CLYDE_PATH=DIR -->` sets the search path of the sessions to DIR,
+// relative to the repository (the document's folder's parent).
 #include <unistd.h>
 
 #include <filesystem>
@@ -51,9 +53,16 @@ int main(int argc, char** argv) {
   fs::path dir = root / "0";
   fs::create_directories(dir);
   std::vector<std::pair<std::string, std::string>> shared;  // files before the first section
+  std::string search_path;
   std::string line;
   while (std::getline(in, line)) {
     ++line_no;
+    if (line.rfind("<!-- CLYDE_PATH=", 0) == 0 && line.size() > 20) {
+      search_path = (fs::absolute(doc).parent_path().parent_path() / line.substr(16, line.size() - 20))
+                        .lexically_normal()
+                        .string();
+      continue;
+    }
     if (line.rfind("## ", 0) == 0) {
       dir = root / std::to_string(++section);
       fs::create_directories(dir);
@@ -85,7 +94,7 @@ int main(int argc, char** argv) {
       }
       ++sessions;
       std::ofstream(dir / "session.in") << s.commands;
-      setenv("CLYDE_PATH", "", 1);
+      setenv("CLYDE_PATH", search_path.c_str(), 1);
       clyde::test::run_process(dir, {clyde}, (dir / "session.in").string(),
                                (dir / "session.out").string(), (dir / "session.out").string());
       std::ifstream o(dir / "session.out");

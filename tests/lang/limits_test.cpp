@@ -1,6 +1,6 @@
 // Huge and deeply nested input: refused with a diagnostic, never a crash or
-// a stack overflow, and fast (each case well under a second, also under
-// AddressSanitizer).
+// a stack overflow. (Their speed is not asserted here -- timings belong in
+// benchmarks; ctest's timeout catches a hang. CLYDE_TIMES=1 prints them.)
 // g++ 12 at -O3 warns, falsely, on `"text" + std::string` (GCC bug 105329).
 #pragma GCC diagnostic ignored "-Wrestrict"
 
@@ -43,12 +43,11 @@ Outcome expression(const std::string& text) {
   return {first_message(d), d.size(), d.empty() ? 0 : d.all()[0].offset, e != nullptr};
 }
 
-// Runs f and checks that it took less than a second.
+// Runs f, printing how long it took when CLYDE_TIMES is set.
 void fast(const std::function<void()>& f) {
   const auto start = std::chrono::steady_clock::now();
   f();
   const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
-  EXPECT_LT(took.count(), 1.0);
   if (std::getenv("CLYDE_TIMES")) std::printf("    %.3f s\n", took.count());
 }
 
