@@ -8,16 +8,19 @@
 #include <vector>
 
 #include "blocks/registry.hpp"
+#include "interpreter/completion.hpp"
+#include "interpreter/line_reader.hpp"
 #include "interpreter/session.hpp"
 
 namespace {
 
 clyde::interp::Session* g_session = nullptr;
 
-// Ctrl-C stops a running simulation (its results so far are kept);
-// otherwise it ends Clyde as usual.
+// Ctrl-C while commands run stops them: a simulation keeps its results so
+// far, a macro stops at its next command; a second Ctrl-C before they notice
+// ends Clyde. At the prompt the line reader handles Ctrl-C itself.
 void on_interrupt(int sig) {
-  if (g_session && g_session->simulating()) {
+  if (g_session && !g_session->interrupt_flag().load()) {
     g_session->interrupt_flag() = true;
     return;
   }
@@ -79,16 +82,29 @@ int main(int argc, char** argv) {
 
   // Commands from stdin, one line at a time; an error does not end the
   // session, but the exit status remembers it.
-  const bool terminal = isatty(STDIN_FILENO);
   bool ok = true;
+  if (isatty(STDIN_FILENO)) {
+    // The prompt: line editing, history and completion. The reader is
+    // scoped so that it saves and trims the history on the way out.
+    clyde::interp::LineReader reader(
+        "clyde", clyde::interp::default_history_path(),
+        [&](const std::string& l, size_t c) { return clyde::interp::complete(session, l, c); });
+    for (int n = 1;; ++n) {
+      const auto line = reader.read(session.defining_macro()
+                                        ? std::string(clyde::interp::LineReader::continuation_prompt)
+                                        : "> ");
+      if (!line) break;  // Ctrl-D: read() has ended the line
+      ok = session.run_commands(std::make_shared<const clyde::Source>("<stdin>", *line, n), true) && ok;
+      std::cout.flush();
+      if (session.stopped()) break;
+    }
+    return ok ? 0 : 1;
+  }
   std::string line;
-  for (int n = 1;; ++n) {
-    if (terminal) std::cout << "> " << std::flush;
-    if (!std::getline(std::cin, line)) break;
+  for (int n = 1; std::getline(std::cin, line); ++n) {
     ok = session.run_commands(std::make_shared<const clyde::Source>("<stdin>", line, n), true) && ok;
     std::cout.flush();
     if (session.stopped()) break;
   }
-  if (terminal) std::cout << '\n';
   return ok ? 0 : 1;
 }

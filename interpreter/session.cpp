@@ -23,6 +23,12 @@ Session::~Session() = default;
 
 void Session::report(const Diagnostics& diags) { print(err_, diags); }
 
+std::vector<std::string> Session::macro_names() const {
+  std::vector<std::string> out;
+  for (const auto& [key, m] : macros_) out.push_back(m.name);
+  return out;
+}
+
 std::vector<fs::path> Session::search_path() const {
   std::vector<fs::path> dirs = {fs::path(".")};
   if (!frames_.empty() && frames_.back().directory != fs::path("."))

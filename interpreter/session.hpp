@@ -63,6 +63,9 @@ class Session {
   bool run_line(const std::string& text, const std::string& origin, int line);
 
   bool stopped() const { return stopped_; }
+  // Whether a MACRO typed at the prompt awaits its END (a continuation prompt).
+  bool defining_macro() const { return defining_.has_value(); }
+  std::vector<std::string> macro_names() const;
   // Set from a signal handler to stop a running simulation.
   std::atomic<bool>& interrupt_flag() { return interrupt_; }
   // Whether a simulation is running (so that an interrupt has one to stop).
