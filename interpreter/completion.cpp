@@ -32,6 +32,11 @@ std::vector<std::string> complete(const Session& session, const std::string& lin
     for (const std::string& m : session.macro_names()) add(m);
     return out;
   }
+  if (start > 0 && line[start - 1] == '[') {  // x[sys: the loaded systems
+    if (session.model())
+      for (const auto& sys : session.model()->systems()) add(sys->name + "]");
+    return out;
+  }
   const size_t verb_end = line.find_first_of(" \t", first);
   const std::string verb = ast::lower(line.substr(first, verb_end - first));
   const bool files = verb == "syst" || verb == "export" || verb == "hcopy" || verb == "list" ||

@@ -53,6 +53,8 @@ TEST_F(ClydeRepl, TabCompletesCommandsVariablesAndFiles) {
   ASSERT_TRUE(p->expect("k: 2")) << p->printable_output();
   p->type("disp d\t\r");  // dx is the only variable starting with d
   ASSERT_TRUE(p->expect("dx = (not computed yet; run simu)")) << p->printable_output();
+  p->type("par k[d\t\r");  // the loaded systems after '['
+  ASSERT_TRUE(p->expect("k: 2")) << p->printable_output();
   p->type("stop\r");
   EXPECT_EQ(p->wait_exit(), std::optional<int>(0)) << p->printable_output();
 }
