@@ -406,10 +406,15 @@ void CommandRunner::syst() {
       continue;
     }
     const bool block_spec = name.find('=') != std::string::npos || name.find('(') != std::string::npos;
-    if (block_spec || (!find_on_path(name, s_.search_path()) && find_block_type(ast::lower(name)))) {
+    const bool on_path = find_on_path(name, s_.search_path()).has_value();
+    if (block_spec || (!on_path && find_block_type(ast::lower(name)))) {
       systems.push_back(block(i, name));
       continue;
     }
+    if (!on_path)
+      if (auto near = nearest_name(name, block_type_names()))
+        fail_arg(i, "no system file '" + name + "' on the search path, and no block of that name "
+                    "(did you mean the block '" + *near + "'?)");
     const fs::path path = find_system_file(name, cmd_.args[i].offset);
     std::string why;
     SourcePtr src = read_source_file(path.string(), why);

@@ -1,4 +1,5 @@
-" Thesis chapter 5, section 5.4: a steel beam (E = 200 GPa, I = 1.667e-9 m^4,
+" Thesis chapter 5, section 5.4: a steel beam (E = 200 GPa, I = h^3 b / 12 =
+" 0.01^3 0.02 / 12 m^4 (printed 1.667e-9),
 " rho = 1.56 kg/m, L = 0.6 m) modelled as n rigid parts joined by n springs
 " (the first at the clamp). For each case: the spring stiffness, the first
 " eigenfrequency of the chain linearised about the straight pose, and the
@@ -7,7 +8,7 @@
 " frequency is 3.515/L^2 sqrt(EI/rho); the thesis reads 114.8, 91.4, 120.7
 " and 123.8 rad/s off its Figs. 5.3-5.6.
 MACRO ch5
-write 'cantilever, first natural frequency:' 3.515/0.6^2*sqrt(200e9*1.667e-9/1.56) 'rad/s'
+write 'cantilever, first natural frequency:' 3.515/0.6^2*sqrt(200e9*0.01^3*0.02/12/1.56) 'rad/s'
 write 'n = 2, eq. 4-38 (thesis: k = 1666 N m, 114.8 rad/s)'
 beam_case 2 4-38 n2
 write 'n = 2, eq. 4-38a (thesis: k = 1111 N m, 91.4 rad/s)'

@@ -1,0 +1,79 @@
+// The spring beam of thesis chapter 5 (`springbeam(n)`): the cost of one
+// right-hand-side evaluation (the articulated-body dynamics of n parts,
+// through the model) and of simulating with dopri45 at `error 1e-8`, whose
+// steps grow with the chain's highest natural frequency (~n^2).
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "blocks/registry.hpp"
+#include "interpreter/model_ode.hpp"
+#include "interpreter/session.hpp"
+
+namespace {
+
+using namespace clyde;
+
+struct Beam {
+  std::ostringstream out, err;
+  interp::Session session{out, err};
+  explicit Beam(int n) {
+    blocks::register_all();
+    command("syst springbeam(" + std::to_string(n) + ")");
+    command("store ey");
+    command("algor dopri45");
+    command("error 1e-8");
+  }
+  void command(const std::string& line) {
+    if (!session.run_line(line, "bench", 1)) {
+      std::cerr << err.str();
+      std::abort();
+    }
+  }
+};
+
+void BM_BeamRhs(benchmark::State& st) {
+  const int n = static_cast<int>(st.range(0));
+  Beam beam(n);
+  interp::RunState state;
+  const interp::Model& m = *beam.session.model();
+  if (std::string e = interp::prepare_run(m, state, {}, {}, 0); !e.empty()) {
+    std::cerr << e << '\n';
+    std::abort();
+  }
+  interp::ModelOde ode(m, state);
+  std::vector<double> y(2 * static_cast<size_t>(n)), ydot(y.size());
+  for (size_t i = 0; i < y.size(); ++i) y[i] = 1e-3 * static_cast<double>(i % 7) - 3e-3;
+  for (auto _ : st) {
+    ode.rhs(0.0, y.data(), ydot.data());
+    benchmark::DoNotOptimize(ydot.data());
+  }
+}
+BENCHMARK(BM_BeamRhs)->Arg(2)->Arg(4)->Arg(16)->Arg(64)->Unit(benchmark::kMicrosecond);
+
+// Released straight under gravity, as in section 5.4, for `span` seconds;
+// reports the steps a simulated second takes.
+void BM_BeamSimulate(benchmark::State& st) {
+  const int n = static_cast<int>(st.range(0));
+  const double span = n <= 4 ? 0.1 : 0.002;
+  Beam beam(n);
+  long steps = 0, evals = 0;
+  for (auto _ : st) {
+    beam.command("simu 0 " + std::to_string(span) + " 0.001");
+    steps += beam.session.results()->stats.steps;
+    evals += beam.session.results()->stats.rhs_evals;
+  }
+  const double runs = static_cast<double>(st.iterations());
+  st.counters["steps_per_s"] = static_cast<double>(steps) / runs / span;
+  st.counters["rhs_per_s"] = static_cast<double>(evals) / runs / span;
+}
+BENCHMARK(BM_BeamSimulate)->Arg(2)->Arg(4)->Arg(16)->Arg(64)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
