@@ -19,6 +19,9 @@
 #include "tests/blocks/support/random_chain.hpp"
 
 // Counts heap allocations, for the test that the algorithms make none.
+// GCC 12 sees the replaced operator delete's free() meet operator new's
+// pointer and warns, wrongly: both sides are these malloc-based functions.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 namespace {
 std::atomic<long> g_allocations{0};
 }

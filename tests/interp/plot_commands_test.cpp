@@ -2,8 +2,6 @@
 // hcopy writes holds the curves of the runs shown, earlier runs labelled by
 // number; and every command has its section in docs/commands.md, which
 // `help` prints.
-#include <regex>
-
 #include "interpreter/commands.hpp"
 #include "interpreter/gnuplot.hpp"
 #include "interpreter/help_text.hpp"

@@ -1,6 +1,9 @@
 // Plotting through gnuplot: curves read back from the SVG land on the data,
 // user text is shown literally and runs nothing, odd file names work, and
 // failures say why. No test opens a window.
+// std::regex trips GCC 12's -Wmaybe-uninitialized inside libstdc++ under
+// AddressSanitizer (a false positive in the library's own code).
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>
