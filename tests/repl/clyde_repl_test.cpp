@@ -34,6 +34,13 @@ class ClydeRepl : public ::testing::Test {
     std::error_code ec;
     fs::remove_all(dir_, ec);
   }
+  // Waits for `marker`, printed by the last command typed, then for the
+  // prompt after it: only then is the reader waiting for keys (a prompt seen
+  // earlier may be a redraw of an older one).
+  static void settle(PtyProcess& p, const char* marker) {
+    EXPECT_TRUE(p.expect(marker)) << p.printable_output();
+    EXPECT_TRUE(p.expect("> ")) << p.printable_output();
+  }
   std::unique_ptr<PtyProcess> start() {
     PtyOptions o;
     o.cwd = dir_;
@@ -62,16 +69,18 @@ TEST_F(ClydeRepl, TabCompletesCommandsVariablesAndFiles) {
 TEST_F(ClydeRepl, HistoryComesBackInTheNextSession) {
   {
     auto p = start();
-    p->type("syst decay\r");
-    ASSERT_TRUE(p->expect("> "));
+    p->type("syst decay\rwrite 'loaded'\r");
+    settle(*p, "loaded");
     p->type(kCtrlD);
     EXPECT_EQ(p->wait_exit(), std::optional<int>(0)) << p->printable_output();
   }
   auto p = start();
+  p->type(kUp);  // the last line typed, then the one before it
+  ASSERT_TRUE(p->expect("write 'loaded'")) << p->printable_output();
   p->type(kUp);
   ASSERT_TRUE(p->expect("syst decay")) << p->printable_output();
   p->type("\rpar k\r");
-  ASSERT_TRUE(p->expect("k: 2")) << p->printable_output();
+  settle(*p, "k: 2");
   p->type(kCtrlD);
   EXPECT_EQ(p->wait_exit(), std::optional<int>(0));
 }
@@ -111,7 +120,7 @@ TEST_F(ClydeRepl, AMacroTypedAtThePromptGetsAContinuationPrompt) {
   p->type("write 'one'\r");
   ASSERT_TRUE(p->expect("...> "));
   p->type("end\rtwice\r");
-  ASSERT_TRUE(p->expect("one")) << p->printable_output();
+  settle(*p, "one");
   p->type(kCtrlD);
   EXPECT_EQ(p->wait_exit(), std::optional<int>(0));
 }
