@@ -275,13 +275,7 @@ int CommandRunner::variable(size_t i) {
     name = w.substr(0, open);
     system = w.substr(open + 1, w.size() - open - 2);
   }
-  auto ident = [](const std::string& s) {
-    if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
-    for (char c : s)
-      if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
-    return true;
-  };
-  if (!ident(name) || (open != std::string::npos && !ident(system)))
+  if (!ast::is_identifier(name) || (open != std::string::npos && !ast::is_identifier(system)))
     fail_arg(i, "expected a variable name (x or x[system]), not '" + w + "'");
   return variable(name, system, a.offset, std::max<uint32_t>(1, a.end - a.offset));
 }
@@ -895,9 +889,8 @@ void CommandRunner::let() {
   std::string name(eq == std::string_view::npos ? rest : rest.substr(0, eq));
   while (!name.empty() && std::isspace(static_cast<unsigned char>(name.back()))) name.pop_back();
   while (!name.empty() && std::isspace(static_cast<unsigned char>(name.front()))) name.erase(name.begin());
-  bool ok = !name.empty() && (std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_');
-  for (char c : name) ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
-  if (!ok || eq == std::string_view::npos) fail(cmd_.rest_offset, "expected LET name = expression");
+  if (!ast::is_identifier(name) || eq == std::string_view::npos)
+    fail(cmd_.rest_offset, "expected LET name = expression");
   Diagnostics diags;
   auto expr = parse_expression(src_, cmd_.rest_offset + static_cast<uint32_t>(eq + 1), cmd_.end, diags);
   if (!expr) throw UserError{diags};

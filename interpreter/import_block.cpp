@@ -1,5 +1,7 @@
 #include "interpreter/import_block.hpp"
 
+#include "lang/ast.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -53,13 +55,6 @@ class ImportBlock final : public Block {
   std::vector<std::vector<double>> columns_;
 };
 
-bool is_name(const std::string& s) {
-  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
-  for (char c : s)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
-  return true;
-}
-
 }  // namespace
 
 std::unique_ptr<Block> import_csv(const std::string& path, std::string& error) {
@@ -101,7 +96,7 @@ std::unique_ptr<Block> import_csv(const std::string& path, std::string& error) {
         return nullptr;
       }
       for (size_t c = 1; c < cells.size(); ++c) {
-        if (!is_name(cells[c].first)) {
+        if (!ast::is_identifier(cells[c].first)) {
           at(line_no, cells[c].second, "'" + cells[c].first + "' cannot name a variable (letters, digits and _)");
           continue;
         }

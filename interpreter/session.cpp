@@ -180,13 +180,6 @@ std::string trim(std::string_view s) {
   return std::string(s.substr(b, e - b));
 }
 
-bool is_name(const std::string& s) {
-  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
-  for (char c : s)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
-  return true;
-}
-
 }  // namespace
 
 std::optional<double> Session::name_value(const ast::Ref& r, const SourcePtr& src,
@@ -253,7 +246,7 @@ bool Session::run_body(const std::vector<CommandRef>& body, bool keep_going) {
   for (size_t i = 0; i < body.size(); ++i) {
     const ast::Command& c = body[i].command();
     if (c.verb.key != "label") continue;
-    if (c.args.size() != 1 || !is_name(c.args[0].text))
+    if (c.args.size() != 1 || !ast::is_identifier(c.args[0].text))
       fail_at(body[i], c.end, "LABEL takes one name");
     if (!labels.emplace(ast::lower(c.args[0].text), i).second)
       fail_at(body[i], c.args[0].offset, "a second label '" + c.args[0].text + "'",
@@ -309,7 +302,7 @@ bool Session::run_body(const std::vector<CommandRef>& body, bool keep_going) {
         if (at == std::string_view::npos)
           fail_at(c, cmd.end, "expected 'GOTO label' after the condition of IF");
         const std::string label = trim(rest.substr(at + 4));
-        if (!is_name(label)) fail_at(c, base + static_cast<uint32_t>(at), "expected a label after GOTO");
+        if (!ast::is_identifier(label)) fail_at(c, base + static_cast<uint32_t>(at), "expected a label after GOTO");
         if (value(c, base, base + static_cast<uint32_t>(at)) != 0)
           pc = jump(c, label, base + static_cast<uint32_t>(rest.find(label, at)));
         continue;
@@ -318,7 +311,7 @@ bool Session::run_body(const std::vector<CommandRef>& body, bool keep_going) {
         // FOR var = first TO last [STEP step]
         const size_t eq = rest.find('='), to = find_word(rest, "to"), step = find_word(rest, "step");
         const std::string var = eq == std::string_view::npos ? "" : trim(rest.substr(0, eq));
-        if (!is_name(var) || to == std::string_view::npos || to < eq)
+        if (!ast::is_identifier(var) || to == std::string_view::npos || to < eq)
           fail_at(c, cmd.rest_offset, "expected FOR name = first TO last [STEP step]");
         const double first = value(c, base + static_cast<uint32_t>(eq + 1), base + static_cast<uint32_t>(to));
         const size_t last_end = step == std::string_view::npos ? rest.size() : step;

@@ -26,6 +26,9 @@ struct Name {
 
 Name make_name(std::string text, uint32_t offset);
 std::string lower(std::string_view s);
+// Whether `s` is a name of the language: a letter or _, then letters,
+// digits and _.
+bool is_identifier(std::string_view s);
 
 enum class UnaryOp { Minus, Plus, Not };
 enum class BinaryOp { Add, Sub, Mul, Div, Pow, Lt, Le, Gt, Ge, Eq, Ne, And, Or };

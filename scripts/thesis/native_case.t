@@ -3,19 +3,8 @@
 " difference of the joint angles up to `window` seconds kept in `worst`.
 MACRO native_case mass3 tau1 tau2 tau3 gravity theta2_0 thetadot1_0 window
 syst ThreeLinkSys MQValue ConnectingSys arm arm_check
-par m1[MQValue]: 5
-par m2[MQValue]: 1
-par m3[MQValue]: mass3
+thesis_pars mass3
 par G: gravity
-par I1X: 5*0.3^2/12
-par I1Y: 0
-par I1Z: 5*0.3^2/12
-par I2X: 0
-par I2Y: 1*0.5^2/12
-par I2Z: 1*0.5^2/12
-par I3X: 0
-par I3Y: mass3*0.4^2/12
-par I3Z: mass3*0.4^2/12
 par m3[arm]: mass3
 par gz: -gravity
 par torque1: tau1
