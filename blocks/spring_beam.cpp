@@ -23,7 +23,7 @@ double spring_stiffness(int n, double E, double I, double L, SpringRule rule) {
 }
 
 arm::Chain spring_beam_chain(int n, double E, double I, double rho, double L, double g,
-                             SpringRule rule) {
+                             SpringRule rule, double eta) {
   arm::Chain c;
   const double l = L / n, m = rho * l, k = spring_stiffness(n, E, I, L, rule);
   for (int i = 0; i < n; ++i) {
@@ -33,6 +33,7 @@ arm::Chain spring_beam_chain(int n, double E, double I, double rho, double L, do
     link.com = {-l / 2, 0, 0};
     link.inertia = Eigen::Vector3d(0, m * l * l / 12, m * l * l / 12).asDiagonal();
     link.spring = k;
+    link.damper = eta * k;  // Kelvin-Voigt: the material's stress E (strain + eta strain rate)
     c.links.push_back(link);
   }
   c.gravity = {0, -g, 0};
@@ -63,7 +64,7 @@ double first_eigenfrequency(const arm::Chain& chain) {
 }
 
 SpringBeamBlock::SpringBeamBlock(int n, SpringRule rule)
-    : ArmBlock(spring_beam_chain(n, kE, kI, kRho, kL, kGravity, rule), false, false),
+    : ArmBlock(spring_beam_chain(n, kE, kI, kRho, kL, kGravity, rule, 0), false, false),
       n_(n),
       rule_(rule) {
   auto param = [&](const char* name, double v, const char* unit, const char* doc) {
@@ -74,6 +75,7 @@ SpringBeamBlock::SpringBeamBlock(int n, SpringRule rule)
   rho_ = param("rho", kRho, "kg/m", "mass per unit length");
   l_ = param("L", kL, "m", "length");
   g_ = param("g", kGravity, "m/s^2", "gravity, along -y of the base");
+  eta_ = param("eta", 0, "s", "the material's retardation time: each spring's damper is eta k");
   k_ = add({"k", BlockVarKind::Auxiliary, 0, false, "N m", "spring stiffness (eq. 4-38/4-38a)", -1,
             false});
   omega1_ = add({"omega1", BlockVarKind::Auxiliary, 0, false, "rad/s",
@@ -81,9 +83,11 @@ SpringBeamBlock::SpringBeamBlock(int n, SpringRule rule)
 }
 
 std::string SpringBeamBlock::update_chain(interp::BlockValues& v) {
-  const double E = v.get(e_), I = v.get(i_), rho = v.get(rho_), L = v.get(l_), g = v.get(g_);
+  const double E = v.get(e_), I = v.get(i_), rho = v.get(rho_), L = v.get(l_), g = v.get(g_),
+               eta = v.get(eta_);
   if (!(E > 0 && I > 0 && rho > 0 && L > 0)) return "E, I, rho and L must be positive";
-  chain_ = spring_beam_chain(n_, E, I, rho, L, g, rule_);
+  if (!(eta >= 0)) return "eta must not be negative";
+  chain_ = spring_beam_chain(n_, E, I, rho, L, g, rule_, eta);
   v.set(k_, spring_stiffness(n_, E, I, L, rule_));
   v.set(omega1_, first_eigenfrequency(chain_));
   return "";

@@ -17,9 +17,10 @@ enum class SpringRule { Eq4_38, Eq4_38a };
 
 // The chain of the beam lying along base x, joints about base z, gravity g
 // along -y: part length L/n, mass rho L/n each (a thin rod: inertia
-// m (L/n)^2 / 12 about its centre), every joint a spring of stiffness k.
+// m (L/n)^2 / 12 about its centre), every joint a spring of stiffness k
+// with a damper eta k.
 arm::Chain spring_beam_chain(int n, double E, double I, double rho, double L, double g,
-                             SpringRule rule);
+                             SpringRule rule, double eta = 0);
 
 // The stiffness of eq. 4-38 or 4-38a.
 double spring_stiffness(int n, double E, double I, double L, SpringRule rule);
@@ -30,7 +31,8 @@ double spring_stiffness(int n, double E, double I, double L, SpringRule rule);
 double first_eigenfrequency(const arm::Chain& chain);
 
 // The `springbeam` block: an arm block whose parts follow from the beam's
-// E, I, rho, L and g (parameters) and the part count n (fixed when loaded:
+// E, I, rho, L, g and eta (parameters; eta, default 0, is the material's
+// Kelvin-Voigt damping: every spring gets the damper eta k) and the part count n (fixed when loaded:
 // `syst springbeam(4)`, `syst springbeam(2,a)` for eq. 4-38a). It adds the
 // auxiliary variables k (the spring stiffness) and omega1 (the linearised
 // first eigenfrequency, rad/s), both set at the start of a run.
@@ -46,7 +48,7 @@ class SpringBeamBlock final : public ArmBlock {
  private:
   int n_;
   SpringRule rule_;
-  int e_, i_, rho_, l_, g_, k_, omega1_;
+  int e_, i_, rho_, l_, g_, eta_, k_, omega1_;
 };
 
 }  // namespace clyde::blocks

@@ -1,16 +1,16 @@
 // CVODE behind the Integrator interface: creating and configuring the solver
-// (BDF or Adams, Newton with a dense DQ Jacobian, tolerances, roots) and the
+// (BDF or Adams, Newton with a dense DQ Jacobian factored by Eigen, tolerances, roots) and the
 // hooks the shared SundialsIntegrator logic calls.
 #include "interpreter/cvode_integrator.hpp"
 
 #include <cvode/cvode.h>
 #include <cvode/cvode_ls.h>
-#include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <cstdlib>
 #include <stdexcept>
 
+#include "interpreter/eigen_dense_solver.hpp"
 #include "interpreter/sundials_integrator.hpp"
 
 namespace clyde::interp {
@@ -37,7 +37,7 @@ class CvodeIntegrator final : public sundials::SundialsIntegrator {
     // solver; with no Jacobian function CVODE uses difference quotients.
     jacobian_.reset(SUNDenseMatrix(n_states, n_states, ctx_.get()));
     if (!jacobian_) throw std::runtime_error("cannot allocate the Jacobian");
-    linear_solver_.reset(SUNLinSol_Dense(y_.get(), jacobian_.get(), ctx_.get()));
+    linear_solver_.reset(sundials::make_eigen_dense_solver(n_states, ctx_.get()));
     if (!linear_solver_)
       throw std::runtime_error("cannot create the dense linear solver");
     check_setup(CVodeSetLinearSolver(m, linear_solver_.get(), jacobian_.get()),

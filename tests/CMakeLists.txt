@@ -20,7 +20,7 @@ function(clyde_test_folder folder)
 endfunction()
 
 clyde_test_folder(lang clyde_lang)
-clyde_test_folder(interp clyde_interp)
+clyde_test_folder(interp clyde_interp sundials_serial)
 clyde_test_folder(model clyde_test_support)
 clyde_test_folder(thesis clyde_interp clyde_blocks clyde_test_support)
 

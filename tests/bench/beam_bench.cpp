@@ -1,7 +1,9 @@
 // The spring beam of thesis chapter 5 (`springbeam(n)`): the cost of one
 // right-hand-side evaluation (the articulated-body dynamics of n parts,
 // through the model) and of simulating with dopri45 at `error 1e-8`, whose
-// steps grow with the chain's highest natural frequency (~n^2).
+// steps grow with the chain's highest natural frequency (~n^2); and, with
+// material damping (`eta`) that lets the stiff modes die out, one simulated
+// second with bdf.
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -22,11 +24,11 @@ using namespace clyde;
 struct Beam {
   std::ostringstream out, err;
   interp::Session session{out, err};
-  explicit Beam(int n) {
+  explicit Beam(int n, const char* method = "dopri45") {
     blocks::register_all();
     command("syst springbeam(" + std::to_string(n) + ")");
     command("store ey");
-    command("algor dopri45");
+    command(std::string("algor ") + method);
     command("error 1e-8");
   }
   void command(const std::string& line) {
@@ -73,6 +75,29 @@ void BM_BeamSimulate(benchmark::State& st) {
   st.counters["rhs_per_s"] = static_cast<double>(evals) / runs / span;
 }
 BENCHMARK(BM_BeamSimulate)->Arg(2)->Arg(4)->Arg(16)->Arg(64)->Unit(benchmark::kMillisecond);
+
+// Released straight under gravity, with eta = 10^-range(1) s: one simulated
+// second with bdf at `error 1e-8`.
+void BM_BeamDampedBdf(benchmark::State& st) {
+  const int n = static_cast<int>(st.range(0));
+  Beam beam(n, "bdf");
+  beam.command("par eta: 1e-" + std::to_string(st.range(1)));
+  long steps = 0, evals = 0;
+  for (auto _ : st) {
+    beam.command("simu 0 1 0.001");
+    steps += beam.session.results()->stats.steps;
+    evals += beam.session.results()->stats.rhs_evals;
+  }
+  const double runs = static_cast<double>(st.iterations());
+  st.counters["steps_per_s"] = static_cast<double>(steps) / runs;
+  st.counters["rhs_per_s"] = static_cast<double>(evals) / runs;
+}
+BENCHMARK(BM_BeamDampedBdf)
+    ->Args({16, 5})
+    ->Args({64, 4})
+    ->Args({64, 5})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime();
 
 }  // namespace
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <Eigen/Eigenvalues>
 #include <numbers>
 #include <sstream>
 #include <string>
@@ -14,6 +15,7 @@
 #include "blocks/arm/dh_table.hpp"
 #include "blocks/arm/dynamics.hpp"
 #include "blocks/registry.hpp"
+#include "blocks/spring_beam.hpp"
 #include "interpreter/frequency.hpp"
 
 namespace clyde::test {
@@ -274,6 +276,69 @@ TEST_F(NativeBlocks, SpringBeamFrequencyConvergesToTheCantilever) {
     }
     previous = omega1;
   }
+}
+
+TEST_F(NativeBlocks, SpringBeamMaterialDampingDecaysAtTheLinearisedRate) {
+  // With eta, each spring's damper is eta k (Kelvin-Voigt). Linearised about
+  // the straight pose, M q'' + eta Ks q' + (Ks + Kg) q = 0: the first mode's
+  // eigenvalue -sigma +- i omega_d, computed here from the chain's matrices.
+  const double eta = 1e-4;
+  const blocks::arm::Chain chain =
+      blocks::spring_beam_chain(2, 200e9, kEI / 200e9, kRho, kL, 9.8, blocks::SpringRule::Eq4_38);
+  blocks::arm::Workspace ws(chain);
+  const Eigen::Vector2d zero = Eigen::Vector2d::Zero();
+  Eigen::MatrixXd m(2, 2), ks = Eigen::MatrixXd::Zero(2, 2), kg(2, 2);
+  blocks::arm::mass_matrix(chain, ws, zero, m);
+  for (int j = 0; j < 2; ++j) {
+    Eigen::VectorXd up(2), down(2), q = zero;
+    q(j) = 1e-6;
+    blocks::arm::gravity_torque(chain, ws, q, up);
+    q(j) = -1e-6;
+    blocks::arm::gravity_torque(chain, ws, q, down);
+    kg.col(j) = (up - down) / 2e-6;
+    ks(j, j) = chain.links[static_cast<size_t>(j)].spring;
+  }
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(4, 4);
+  a.topRightCorner(2, 2).setIdentity();
+  a.bottomLeftCorner(2, 2) = -m.inverse() * (ks + kg);
+  a.bottomRightCorner(2, 2) = -m.inverse() * (eta * ks);
+  double sigma = 0, omega_d = 1e300;
+  const Eigen::VectorXcd eigenvalues = Eigen::EigenSolver<Eigen::MatrixXd>(a).eigenvalues();
+  for (const std::complex<double>& l : eigenvalues)
+    if (l.imag() > 0 && l.imag() < omega_d) omega_d = l.imag(), sigma = -l.real();
+
+  ASSERT_TRUE(run("syst springbeam(2)\npar eta: " + std::to_string(eta) +
+                  "\nstore ey\nerror 1e-10\nsimu 0 2 0.0001"))
+      << err();
+  // Half the swing between each maximum of ey and the next minimum, after
+  // the second mode (sigma_2 ~ 25/s) has died out; its logarithm falls
+  // linearly at the rate sigma.
+  const Trajectory tr = stored({"ey"});
+  const std::vector<double>& y = tr.columns[0];
+  std::vector<double> at, log_amplitude;
+  double last_max = NAN, last_max_t = 0;
+  for (size_t i = 1; i + 1 < y.size(); ++i) {
+    if (tr.t[i] < 0.4) continue;
+    if (y[i] > y[i - 1] && y[i] >= y[i + 1]) last_max = y[i], last_max_t = tr.t[i];
+    if (y[i] < y[i - 1] && y[i] <= y[i + 1] && !std::isnan(last_max)) {
+      at.push_back(0.5 * (last_max_t + tr.t[i]));
+      log_amplitude.push_back(std::log(0.5 * (last_max - y[i])));
+      last_max = NAN;
+    }
+  }
+  ASSERT_GT(at.size(), 20u);
+  const Eigen::Map<const Eigen::VectorXd> t(at.data(), static_cast<Eigen::Index>(at.size()));
+  const Eigen::Map<const Eigen::VectorXd> l(log_amplitude.data(), t.size());
+  const double slope = ((t.array() - t.mean()) * (l.array() - l.mean())).sum() /
+                       (t.array() - t.mean()).square().sum();
+  std::printf("  eta %g s: decay %.5g /s simulated, %.5g /s linearised (zeta_1 = %.3g)\n", eta,
+              -slope, sigma, sigma / std::hypot(sigma, omega_d));
+  EXPECT_NEAR(-slope, sigma, 0.002 * sigma);
+  EXPECT_NEAR(sigma, eta * 116.137 * 116.137 / 2, 0.02 * sigma);  // zeta_1 = eta omega_1 / 2
+  EXPECT_NEAR(frequency("ey").spectrum_omega, omega_d, 0.005 * omega_d);
+
+  EXPECT_FALSE(run("par eta: -1e-4\nsimu 0 0.1 0.001"));
+  EXPECT_NE(err().find("eta must not be negative"), std::string::npos) << err();
 }
 
 // ---- (e) section 5.4's frequencies --------------------------------------------
