@@ -40,12 +40,12 @@ arm::Chain spring_beam_chain(int n, double E, double I, double rho, double L, do
   return c;
 }
 
-double first_eigenfrequency(const arm::Chain& chain) {
+StraightPose linearise(const arm::Chain& chain) {
   const int n = chain.joints();
   arm::Workspace ws(chain);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
-  Eigen::MatrixXd m(n, n), k = Eigen::MatrixXd::Zero(n, n);
-  arm::mass_matrix(chain, ws, zero, m);
+  StraightPose p{Eigen::MatrixXd(n, n), Eigen::MatrixXd::Zero(n, n), Eigen::MatrixXd::Zero(n, n)};
+  arm::mass_matrix(chain, ws, zero, p.mass);
   // Gravity's gradient by central differences (a small correction: the
   // springs dominate).
   Eigen::VectorXd up(n), down(n);
@@ -56,10 +56,18 @@ double first_eigenfrequency(const arm::Chain& chain) {
     arm::gravity_torque(chain, ws, q, up);
     q(j) = -h;
     arm::gravity_torque(chain, ws, q, down);
-    k.col(j) = (up - down) / (2 * h);
-    k(j, j) += chain.links[j].spring;
+    p.stiffness.col(j) = (up - down) / (2 * h);
+    const arm::Link& link = chain.links[static_cast<size_t>(j)];
+    p.stiffness(j, j) += link.spring;
+    p.damping(j, j) = link.friction + link.damper;
   }
-  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> modes(0.5 * (k + k.transpose()), m);
+  p.stiffness = 0.5 * (p.stiffness + p.stiffness.transpose());
+  return p;
+}
+
+double first_eigenfrequency(const arm::Chain& chain) {
+  const StraightPose p = linearise(chain);
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> modes(p.stiffness, p.mass);
   return std::sqrt(modes.eigenvalues()(0));
 }
 

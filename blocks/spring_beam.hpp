@@ -25,9 +25,16 @@ arm::Chain spring_beam_chain(int n, double E, double I, double rho, double L, do
 // The stiffness of eq. 4-38 or 4-38a.
 double spring_stiffness(int n, double E, double I, double L, SpringRule rule);
 
+// The chain linearised about the straight pose (all q = 0, at rest):
+// M q'' + C q' + K q = 0, with M the mass matrix, C the joints' friction and
+// dampers, K the springs plus the gradient of the gravity torques there.
+struct StraightPose {
+  Eigen::MatrixXd mass, damping, stiffness;
+};
+StraightPose linearise(const arm::Chain& chain);
+
 // The chain's first natural frequency (rad/s) linearised about the straight
-// pose: the smallest root of det(K - w^2 M) = 0 with K the springs plus the
-// gradient of the gravity torques there.
+// pose, without damping: the smallest root of det(K - w^2 M) = 0.
 double first_eigenfrequency(const arm::Chain& chain);
 
 // The `springbeam` block: an arm block whose parts follow from the beam's

@@ -281,27 +281,14 @@ TEST_F(NativeBlocks, SpringBeamFrequencyConvergesToTheCantilever) {
 TEST_F(NativeBlocks, SpringBeamMaterialDampingDecaysAtTheLinearisedRate) {
   // With eta, each spring's damper is eta k (Kelvin-Voigt). Linearised about
   // the straight pose, M q'' + eta Ks q' + (Ks + Kg) q = 0: the first mode's
-  // eigenvalue -sigma +- i omega_d, computed here from the chain's matrices.
+  // eigenvalue -sigma +- i omega_d.
   const double eta = 1e-4;
-  const blocks::arm::Chain chain =
-      blocks::spring_beam_chain(2, 200e9, kEI / 200e9, kRho, kL, 9.8, blocks::SpringRule::Eq4_38);
-  blocks::arm::Workspace ws(chain);
-  const Eigen::Vector2d zero = Eigen::Vector2d::Zero();
-  Eigen::MatrixXd m(2, 2), ks = Eigen::MatrixXd::Zero(2, 2), kg(2, 2);
-  blocks::arm::mass_matrix(chain, ws, zero, m);
-  for (int j = 0; j < 2; ++j) {
-    Eigen::VectorXd up(2), down(2), q = zero;
-    q(j) = 1e-6;
-    blocks::arm::gravity_torque(chain, ws, q, up);
-    q(j) = -1e-6;
-    blocks::arm::gravity_torque(chain, ws, q, down);
-    kg.col(j) = (up - down) / 2e-6;
-    ks(j, j) = chain.links[static_cast<size_t>(j)].spring;
-  }
+  const blocks::StraightPose p = blocks::linearise(blocks::spring_beam_chain(
+      2, 200e9, kEI / 200e9, kRho, kL, 9.8, blocks::SpringRule::Eq4_38, eta));
   Eigen::MatrixXd a = Eigen::MatrixXd::Zero(4, 4);
   a.topRightCorner(2, 2).setIdentity();
-  a.bottomLeftCorner(2, 2) = -m.inverse() * (ks + kg);
-  a.bottomRightCorner(2, 2) = -m.inverse() * (eta * ks);
+  a.bottomLeftCorner(2, 2) = -p.mass.inverse() * p.stiffness;
+  a.bottomRightCorner(2, 2) = -p.mass.inverse() * p.damping;
   double sigma = 0, omega_d = 1e300;
   const Eigen::VectorXcd eigenvalues = Eigen::EigenSolver<Eigen::MatrixXd>(a).eigenvalues();
   for (const std::complex<double>& l : eigenvalues)
