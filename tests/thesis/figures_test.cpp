@@ -1,6 +1,7 @@
 // End to end: each chapter-3 figure script runs through the clyde binary and
 // its CSV is compared with the independent reference trajectories
-// (tests/data/reference/ch3, computed with SciPy's DOP853 at rtol 1e-10).
+// (tests/data/reference/ch3, computed with SciPy's DOP853 at rtol 1e-10);
+// threelink_native.t and ch5.t run too, and what they print is checked.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -8,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -109,6 +111,53 @@ TEST(Figure, TheWeightlessCaseMatchesItsReference) {
   ASSERT_EQ(got.rows.size(), ref.rows.size());
   for (size_t i = 0; i < ref.rows.size(); ++i)
     for (size_t j = 1; j < ref.header.size(); ++j) ASSERT_NEAR(got.rows[i][j], ref.rows[i][j], 1e-6);
+  fs::remove_all(work);
+}
+
+// Runs scripts/thesis/NAME.t in a fresh directory; returns what it printed.
+std::string run_thesis_script(const std::string& name, fs::path& work) {
+  work = fs::temp_directory_path() / ("clyde-script-" + name + "-" + std::to_string(getpid()));
+  fs::create_directories(work);
+  const fs::path script = fs::path(CLYDE_SOURCE_DIR) / "scripts/thesis" / (name + ".t");
+  EXPECT_EQ(run_clyde(work, {script.string()}), 0);
+  std::ifstream in(work / "stdout.txt");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(ThesisScripts, ThreeLinkNativeAgreesWithTheListingsInEveryCase) {
+  fs::path work;
+  const std::string text = run_thesis_script("threelink_native", work);
+  const std::regex worst(R"(worst = (\S+))");
+  int cases = 0;
+  for (auto m = std::sregex_iterator(text.begin(), text.end(), worst); m != std::sregex_iterator();
+       ++m, ++cases)
+    EXPECT_LT(std::stod((*m)[1]), 1e-7) << "case " << cases + 1 << " of\n" << text;
+  EXPECT_EQ(cases, 9) << text;
+  fs::remove_all(work);
+}
+
+TEST(ThesisScripts, Chapter5MeasuresEachFrequencyTwoWays) {
+  // Every transient printed by ch5.t ("omega1 = W" from the linearised
+  // chain, then "freq ey: ... spectral peak F rad/s" from the end point)
+  // must agree, from n = 2 up to the damped n = 64.
+  fs::path work;
+  const std::string text = run_thesis_script("ch5", work);
+  const std::regex pair(R"(omega1 = (\S+)( rad/s)?\nfreq ey: .*spectral peak (\S+) rad/s)");
+  std::vector<double> linearised;
+  for (auto m = std::sregex_iterator(text.begin(), text.end(), pair); m != std::sregex_iterator();
+       ++m) {
+    const double omega1 = std::stod((*m)[1]), peak = std::stod((*m)[3]);
+    EXPECT_NEAR(peak, omega1, 1e-4 * omega1) << m->str();
+    linearised.push_back(omega1);
+  }
+  // n = 2, 2 (eq. 4-38a), 3, 4 undamped; n = 8, 16, 32, 64 damped.
+  ASSERT_EQ(linearised.size(), 8u) << text;
+  for (size_t i = 5; i < linearised.size(); ++i) EXPECT_GT(linearised[i], linearised[i - 1]);
+  EXPECT_NEAR(linearised.back(), 141.663, 1e-3);
+  for (const char* f : {"ch5_n2.csv", "ch5_n2.svg", "ch5_n2a.svg", "ch5_n3.svg", "ch5_n4.svg"})
+    EXPECT_TRUE(fs::exists(work / "out/thesis" / f)) << f;
   fs::remove_all(work);
 }
 
