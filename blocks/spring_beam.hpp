@@ -39,10 +39,11 @@ double first_eigenfrequency(const arm::Chain& chain);
 
 // The `springbeam` block: an arm block whose parts follow from the beam's
 // E, I, rho, L, g and eta (parameters; eta, default 0, is the material's
-// Kelvin-Voigt damping: every spring gets the damper eta k) and the part count n (fixed when loaded:
-// `syst springbeam(4)`, `syst springbeam(2,a)` for eq. 4-38a). It adds the
-// auxiliary variables k (the spring stiffness) and omega1 (the linearised
-// first eigenfrequency, rad/s), both set at the start of a run.
+// Kelvin-Voigt damping: every spring gets the damper eta k) and the part
+// count n (fixed when loaded: `syst springbeam(4)`, `syst springbeam(2,a)`
+// for eq. 4-38a). It adds the auxiliary variables k (the spring stiffness)
+// and omega1 (the linearised first eigenfrequency, rad/s), both set at the
+// start of a run.
 class SpringBeamBlock final : public ArmBlock {
  public:
   SpringBeamBlock(int n, SpringRule rule);

@@ -1,6 +1,6 @@
 // CVODE behind the Integrator interface: creating and configuring the solver
-// (BDF or Adams, Newton with a dense DQ Jacobian factored by Eigen, tolerances, roots) and the
-// hooks the shared SundialsIntegrator logic calls.
+// (BDF or Adams, Newton with a dense DQ Jacobian factored by Eigen,
+// tolerances, roots) and the hooks the shared SundialsIntegrator logic calls.
 #include "interpreter/cvode_integrator.hpp"
 
 #include <cvode/cvode.h>
