@@ -9,7 +9,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -129,28 +128,35 @@ std::string run_thesis_script(const std::string& name, fs::path& work) {
 TEST(ThesisScripts, ThreeLinkNativeAgreesWithTheListingsInEveryCase) {
   fs::path work;
   const std::string text = run_thesis_script("threelink_native", work);
-  const std::regex worst(R"(worst = (\S+))");
   int cases = 0;
-  for (auto m = std::sregex_iterator(text.begin(), text.end(), worst); m != std::sregex_iterator();
-       ++m, ++cases)
-    EXPECT_LT(std::stod((*m)[1]), 1e-7) << "case " << cases + 1 << " of\n" << text;
+  for (size_t at = text.find("worst = "); at != std::string::npos;
+       at = text.find("worst = ", at + 1), ++cases)
+    EXPECT_LT(std::strtod(text.c_str() + at + 8, nullptr), 1e-7)
+        << "case " << cases + 1 << " of\n" << text;
   EXPECT_EQ(cases, 9) << text;
   fs::remove_all(work);
 }
 
 TEST(ThesisScripts, Chapter5MeasuresEachFrequencyTwoWays) {
-  // Every transient printed by ch5.t ("omega1 = W" from the linearised
-  // chain, then "freq ey: ... spectral peak F rad/s" from the end point)
-  // must agree, from n = 2 up to the damped n = 64.
+  // Every transient printed by ch5.t (its linearised omega1, then
+  // "freq ey: ... spectral peak F rad/s" from the end point) must agree,
+  // from n = 2 up to the damped n = 64.
   fs::path work;
   const std::string text = run_thesis_script("ch5", work);
-  const std::regex pair(R"(omega1 = (\S+)( rad/s)?\nfreq ey: .*spectral peak (\S+) rad/s)");
   std::vector<double> linearised;
-  for (auto m = std::sregex_iterator(text.begin(), text.end(), pair); m != std::sregex_iterator();
-       ++m) {
-    const double omega1 = std::stod((*m)[1]), peak = std::stod((*m)[3]);
-    EXPECT_NEAR(peak, omega1, 1e-4 * omega1) << m->str();
-    linearised.push_back(omega1);
+  std::istringstream lines(text);
+  double omega1 = NAN;
+  for (std::string line; std::getline(lines, line);) {
+    // "omega1 = W" (disp) or "n = N omega1 = W rad/s" (write).
+    if (const size_t at = line.find("omega1 = "); at != std::string::npos) {
+      omega1 = std::strtod(line.c_str() + at + 9, nullptr);
+    } else if (line.rfind("freq ey: ", 0) == 0 && !std::isnan(omega1)) {
+      const size_t peak = line.find("spectral peak ");
+      ASSERT_NE(peak, std::string::npos) << line;
+      EXPECT_NEAR(std::strtod(line.c_str() + peak + 14, nullptr), omega1, 1e-4 * omega1) << line;
+      linearised.push_back(omega1);
+      omega1 = NAN;
+    }
   }
   // n = 2, 2 (eq. 4-38a), 3, 4 undamped; n = 8, 16, 32, 64 damped.
   ASSERT_EQ(linearised.size(), 8u) << text;
