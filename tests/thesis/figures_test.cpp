@@ -57,15 +57,25 @@ struct Case {
 
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
+// Runs scripts/thesis/NAME.t in a fresh directory; returns what it printed.
+std::string run_thesis_script(const std::string& name, fs::path& work) {
+  work = fs::temp_directory_path() / ("clyde-script-" + name + "-" + std::to_string(getpid()));
+  fs::create_directories(work);
+  const fs::path script = fs::path(CLYDE_SOURCE_DIR) / "scripts/thesis" / (name + ".t");
+  EXPECT_EQ(run_clyde(work, {script.string()}), 0);
+  std::ifstream in(work / "stdout.txt");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 class Figure : public ::testing::TestWithParam<Case> {};
 
 TEST_P(Figure, MatchesTheIndependentReference) {
   const Case c = GetParam();
-  const fs::path work = fs::temp_directory_path() / ("clyde-fig-" + std::string(c.name) + "-" +
-                                                     std::to_string(getpid()));
-  fs::create_directories(work);
-  const fs::path script = fs::path(CLYDE_SOURCE_DIR) / "scripts/thesis" / (std::string(c.name) + ".t");
-  ASSERT_EQ(run_clyde(work, {script.string()}), 0);
+  fs::path work;
+  run_thesis_script(c.name, work);
+  if (HasFailure()) return;
   const Table got = read_csv(work / "out/thesis" / (std::string(c.name) + ".csv"));
   const Table ref = read_csv(fs::path(CLYDE_SOURCE_DIR) / "tests/data/reference/ch3" /
                              ("ch3_" + std::string(c.name) + ".csv"));
@@ -111,18 +121,6 @@ TEST(Figure, TheWeightlessCaseMatchesItsReference) {
   for (size_t i = 0; i < ref.rows.size(); ++i)
     for (size_t j = 1; j < ref.header.size(); ++j) ASSERT_NEAR(got.rows[i][j], ref.rows[i][j], 1e-6);
   fs::remove_all(work);
-}
-
-// Runs scripts/thesis/NAME.t in a fresh directory; returns what it printed.
-std::string run_thesis_script(const std::string& name, fs::path& work) {
-  work = fs::temp_directory_path() / ("clyde-script-" + name + "-" + std::to_string(getpid()));
-  fs::create_directories(work);
-  const fs::path script = fs::path(CLYDE_SOURCE_DIR) / "scripts/thesis" / (name + ".t");
-  EXPECT_EQ(run_clyde(work, {script.string()}), 0);
-  std::ifstream in(work / "stdout.txt");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 TEST(ThesisScripts, ThreeLinkNativeAgreesWithTheListingsInEveryCase) {
