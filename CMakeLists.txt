@@ -1,5 +1,6 @@
 # Clyde: a SIMNON-style continuous-system simulation language for robot
-# manipulators. One project; a library target per folder; the clyde binary.
+# manipulators. One project; a library target per folder (a room, see
+# cmake/clyde_room.cmake and docs/architecture.md); the clyde binary.
 cmake_minimum_required(VERSION 3.25)
 project(clyde VERSION 0.1 LANGUAGES CXX)
 
@@ -53,14 +54,10 @@ add_library(sundials_serial INTERFACE)
 target_include_directories(sundials_serial SYSTEM INTERFACE ${SUNDIALS_INCLUDE_DIR})
 target_link_libraries(sundials_serial INTERFACE ${SUNDIALS_LIBRARIES})
 
+include(cmake/clyde_room.cmake)
 add_subdirectory(lang)
 add_subdirectory(interpreter)
 add_subdirectory(blocks)
-
-if(EXISTS ${PROJECT_SOURCE_DIR}/interpreter/main.cpp)
-  add_executable(clyde interpreter/main.cpp)
-  target_link_libraries(clyde PRIVATE clyde_interp clyde_blocks)
-endif()
 
 if(CLYDE_TESTS)
   enable_testing()

@@ -9,7 +9,7 @@
 
 #include "blocks/arm/chain.hpp"
 #include "blocks/arm/dynamics.hpp"
-#include "interpreter/block.hpp"
+#include "interpreter/system/block.hpp"
 
 namespace clyde::blocks {
 

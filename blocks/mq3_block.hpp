@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "interpreter/block.hpp"
+#include "interpreter/system/block.hpp"
 
 namespace clyde::blocks {
 

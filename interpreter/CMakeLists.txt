@@ -1,25 +1,70 @@
-# clyde_interp: syntax tree -> running model: checking, sorting, compiling to
-# a tape, model assembly, solvers, results, session and commands.
-file(GLOB interp_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM interp_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp
-                                ${CMAKE_CURRENT_SOURCE_DIR}/block.cpp)
+# The interpreter's rooms, lowest first. Each room is one library that sees
+# only the rooms it links (cmake/clyde_room.cmake); docs/architecture.md
+# draws the map.
+set(I interpreter)
 
-# The native-block interface alone: what blocks/ links, so that blocks depend
-# on nothing else of the interpreter.
-add_library(clyde_block_api block.cpp)
-target_include_directories(clyde_block_api PUBLIC ${PROJECT_SOURCE_DIR})
+# Messages: suggestions for misspelt names, lists.
+clyde_room(clyde_text ${I}/text SOURCES text/suggest.cpp)
+
+# The native-block interface: all that blocks/ may see of the interpreter.
+clyde_room(clyde_system ${I}/system SOURCES system/block.cpp)
+
+# Expression semantics: the tape's operations, the built-in functions, and
+# constant evaluation of expressions (the same arithmetic as the tape).
+clyde_room(clyde_ops ${I}/ops SOURCES ops/ops.cpp ops/builtins.cpp ops/const_eval.cpp
+           PUBLIC clyde_lang)
+
+# Parsed systems -> checked systems: names, roles, sections, loops within a system.
+clyde_room(clyde_check ${I}/check SOURCES check/checked_system.cpp
+           PUBLIC clyde_lang clyde_ops clyde_system PRIVATE clyde_text)
+
+# Checked systems -> one model: wiring, global sorting, tapes.
+clyde_room(clyde_compile ${I}/compile
+           SOURCES compile/tape.cpp compile/compiler.cpp compile/sorter.cpp compile/model.cpp
+           PUBLIC clyde_check clyde_ops clyde_system PRIVATE clyde_text)
+
+# ODE solvers behind one interface: SUNDIALS (CVODE, ARKODE), fixed-step RK.
+# Nothing of ours; SUNDIALS' headers stay inside the room.
+clyde_room(clyde_solvers ${I}/solvers
+           SOURCES solvers/integrator.cpp solvers/sundials_integrator.cpp
+                   solvers/cvode_integrator.cpp solvers/arkode_integrator.cpp
+                   solvers/eigen_dense_solver.cpp
+           PUBLIC Eigen3::Eigen PRIVATE sundials_serial)
+
+# A model run over time: the simulator, discrete events, results.
+clyde_room(clyde_run ${I}/run SOURCES run/simulator.cpp run/results.cpp
+           PUBLIC clyde_compile clyde_solvers clyde_lang)
+
+# Analysis of results and models (frequency now; linearisation later).
+clyde_room(clyde_analysis ${I}/analysis SOURCES analysis/frequency.cpp PRIVATE Eigen3::Eigen)
+
+# The operating system: child processes, temporary files.
+clyde_room(clyde_os ${I}/os SOURCES os/child_process.cpp os/temp_file.cpp)
+
+# Figures and gnuplot.
+clyde_room(clyde_plot ${I}/plot SOURCES plot/gnuplot.cpp plot/gnuplot_script.cpp plot/plot_state.cpp
+           PUBLIC clyde_run PRIVATE clyde_os)
 
 # `help` prints docs/commands.md's sections: the file is compiled in.
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/commands.md)
 file(READ ${PROJECT_SOURCE_DIR}/docs/commands.md CLYDE_COMMANDS_MD)
-configure_file(help_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/help_text_data.cpp @ONLY)
-list(APPEND interp_sources ${CMAKE_CURRENT_BINARY_DIR}/help_text_data.cpp)
+configure_file(session/help_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/help_text_data.cpp @ONLY)
 
-add_library(clyde_interp ${interp_sources})
-target_include_directories(clyde_interp PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(clyde_interp PUBLIC clyde_lang clyde_block_api Eigen3::Eigen
-                                   PRIVATE sundials_serial)
-# libedit (BSD licence) for the prompt's line editing (line_reader.cpp).
+# The session: loaded systems, settings, runs, macros, and the commands.
+clyde_room(clyde_session ${I}/session
+           SOURCES session/session.cpp session/commands.cpp session/plot_commands.cpp
+                   session/help_text.cpp session/progress_bar.cpp
+                   ${CMAKE_CURRENT_BINARY_DIR}/help_text_data.cpp
+           PUBLIC clyde_run clyde_plot clyde_lang
+           PRIVATE clyde_analysis clyde_text)
+
+# The prompt: line editing (libedit, BSD licence), completion.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
-target_link_libraries(clyde_interp PRIVATE PkgConfig::LIBEDIT)
+clyde_room(clyde_repl ${I}/repl SOURCES repl/line_reader.cpp repl/completion.cpp
+           PUBLIC clyde_session PRIVATE PkgConfig::LIBEDIT)
+
+add_executable(clyde repl/main.cpp)
+target_link_libraries(clyde PRIVATE clyde_repl clyde_blocks)
+# build/clyde, where scripts/clyde and the documentation expect it.
+set_target_properties(clyde PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

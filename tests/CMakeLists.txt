@@ -1,28 +1,38 @@
 # Unit tests (GoogleTest, one executable per folder of the code under test),
 # end-to-end script tests through the clyde binary, benchmarks and fuzzers.
 find_package(GTest REQUIRED)
+# Test code includes its own helpers as "tests/...": a view of this folder
+# (the project root itself is on no include path).
+clyde_room(clyde_test_tree tests)
 add_subdirectory(support)
 include(GoogleTest)
 
-# Each folder's *_test.cpp files form one test executable.
-function(clyde_test_folder folder)
+# Each folder's *_test.cpp files form one test executable, NAME_tests.
+function(clyde_test_folder name folder)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp
                                       ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/support/*.cpp)
   if(NOT sources)
     return()
   endif()
-  add_executable(${folder}_tests ${sources})
-  target_link_libraries(${folder}_tests PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
-  target_compile_definitions(${folder}_tests PRIVATE
+  add_executable(${name}_tests ${sources})
+  target_link_libraries(${name}_tests PRIVATE ${ARGN} clyde_test_tree GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name}_tests PRIVATE
     CLYDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${folder}_tests DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS ${folder})
+  gtest_discover_tests(${name}_tests DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS ${name})
 endfunction()
 
-clyde_test_folder(lang clyde_lang)
-clyde_test_folder(interp clyde_interp sundials_serial)
-clyde_test_folder(model clyde_test_support)
-clyde_test_folder(thesis clyde_interp clyde_blocks clyde_test_support)
+# The tests mirror the rooms of the code (docs/architecture.md).
+clyde_test_folder(lang lang clyde_lang)
+clyde_test_folder(system interpreter/system clyde_session)
+clyde_test_folder(check interpreter/check clyde_session)
+clyde_test_folder(compile interpreter/compile clyde_session)
+clyde_test_folder(solvers interpreter/solvers clyde_solvers sundials_serial)
+clyde_test_folder(run interpreter/run clyde_session)
+clyde_test_folder(plot interpreter/plot clyde_plot)
+clyde_test_folder(session interpreter/session clyde_session clyde_blocks)
+clyde_test_folder(model model clyde_test_support)
+clyde_test_folder(thesis thesis clyde_session clyde_analysis clyde_blocks clyde_test_support)
 
 # End-to-end: every case in e2e/cases with a golden file runs through the
 # clyde binary.
@@ -53,35 +63,35 @@ endif()
 if(CLYDE_BENCH)
   find_package(benchmark REQUIRED)
   add_executable(three_link_bench bench/three_link_bench.cpp)
-  target_link_libraries(three_link_bench PRIVATE clyde_interp clyde_test_support benchmark::benchmark)
+  target_link_libraries(three_link_bench PRIVATE clyde_session clyde_test_support benchmark::benchmark)
   target_compile_definitions(three_link_bench PRIVATE CLYDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # A short run in the test suite keeps the benchmark working; the figures
   # come from running it alone.
   add_test(NAME bench.three_link COMMAND three_link_bench --benchmark_min_time=0.01)
   set_tests_properties(bench.three_link PROPERTIES LABELS bench)
   add_executable(arm_bench bench/arm_bench.cpp blocks/support/random_chain.cpp)
-  target_link_libraries(arm_bench PRIVATE clyde_blocks_arm benchmark::benchmark)
+  target_link_libraries(arm_bench PRIVATE clyde_blocks_arm clyde_test_tree benchmark::benchmark)
   add_test(NAME bench.arm COMMAND arm_bench --benchmark_min_time=0.01)
   set_tests_properties(bench.arm PROPERTIES LABELS bench)
   add_executable(beam_bench bench/beam_bench.cpp)
-  target_link_libraries(beam_bench PRIVATE clyde_interp clyde_blocks benchmark::benchmark)
+  target_link_libraries(beam_bench PRIVATE clyde_session clyde_blocks benchmark::benchmark)
   add_test(NAME bench.beam COMMAND beam_bench --benchmark_min_time=0.01)
   set_tests_properties(bench.beam PROPERTIES LABELS bench)
 endif()
 
 if(CLYDE_FUZZ)
   add_executable(parse_fuzz fuzz/parse_fuzz.cpp)
-  target_link_libraries(parse_fuzz PRIVATE clyde_interp)
+  target_link_libraries(parse_fuzz PRIVATE clyde_compile)
   target_link_options(parse_fuzz PRIVATE -fsanitize=fuzzer)
 endif()
 
-clyde_test_folder(blocks clyde_blocks_arm clyde_test_support)
+clyde_test_folder(blocks blocks clyde_blocks_arm clyde_test_support)
 
 # The prompt's line editing, typed at through a pseudo-terminal (forkpty:
 # libutil): line_reader_demo reads lines with LineReader and echoes them.
-add_executable(line_reader_demo repl/line_reader_demo.cpp)
-target_link_libraries(line_reader_demo PRIVATE clyde_interp)
-clyde_test_folder(repl clyde_interp util)
+add_executable(line_reader_demo interpreter/repl/line_reader_demo.cpp)
+target_link_libraries(line_reader_demo PRIVATE clyde_repl)
+clyde_test_folder(repl interpreter/repl clyde_repl util)
 if(TARGET repl_tests)
   target_compile_definitions(repl_tests PRIVATE
     CLYDE_BINARY="$<TARGET_FILE:clyde>"

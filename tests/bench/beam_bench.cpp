@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "blocks/registry.hpp"
-#include "interpreter/model_ode.hpp"
-#include "interpreter/session.hpp"
+#include "interpreter/run/model_ode.hpp"
+#include "interpreter/session/session.hpp"
 
 namespace {
 

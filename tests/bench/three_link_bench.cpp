@@ -9,8 +9,8 @@
 #include <map>
 #include <sstream>
 
-#include "interpreter/model_ode.hpp"
-#include "interpreter/session.hpp"
+#include "interpreter/run/model_ode.hpp"
+#include "interpreter/session/session.hpp"
 #include "tests/support/three_link.hpp"
 
 namespace {

@@ -6,8 +6,8 @@
 #include <sstream>
 #include <string>
 
-#include "interpreter/checked_system.hpp"
-#include "interpreter/model.hpp"
+#include "interpreter/check/checked_system.hpp"
+#include "interpreter/compile/model.hpp"
 #include "lang/parse.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

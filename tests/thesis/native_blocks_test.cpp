@@ -11,12 +11,12 @@
 #include <string>
 #include <vector>
 
-#include "../interp/support/session_fixture.hpp"
+#include "tests/interpreter/support/session_fixture.hpp"
 #include "blocks/arm/dh_table.hpp"
 #include "blocks/arm/dynamics.hpp"
 #include "blocks/registry.hpp"
 #include "blocks/spring_beam.hpp"
-#include "interpreter/frequency.hpp"
+#include "interpreter/analysis/frequency.hpp"
 
 namespace clyde::test {
 namespace {

@@ -7,8 +7,8 @@
 #include <numbers>
 #include <random>
 
-#include "../interp/support/session_fixture.hpp"
-#include "interpreter/model_ode.hpp"
+#include "tests/interpreter/support/session_fixture.hpp"
+#include "interpreter/run/model_ode.hpp"
 #include "tests/support/three_link.hpp"
 
 namespace clyde::test {

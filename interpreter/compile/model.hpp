@@ -1,0 +1,145 @@
+// The flat model assembled from checked systems: the slot table, the state
+// vector layout, the statements sorted globally across systems, and the
+// tapes that evaluate them. A Model is immutable once assembled; a run keeps
+// its own slots (RunState), so one model runs many times.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "interpreter/check/checked_system.hpp"
+#include "interpreter/compile/compiler.hpp"
+#include "interpreter/compile/tape.hpp"
+
+namespace clyde::interp {
+
+// A named variable of some system, as the commands see it.
+struct ModelVariable {
+  std::string name;  // as written
+  std::string key;
+  int system = -1;   // index into Model::systems()
+  int var = -1;      // index into that system's variables
+  uint32_t slot = 0;
+  VarKind kind = VarKind::Computed;
+  bool output = false;
+  bool parameter = false;  // `par` may set it (parameters, unconnected inputs)
+  bool connected = false;  // an input assigned by a connecting system
+  double default_value = 0;
+};
+
+// An assignment of some system, or a unit of work of a native block, in the
+// global order.
+struct Statement {
+  int system = -1;
+  const ast::Assignment* ast = nullptr;  // null for a block unit
+  uint32_t target = 0;    // slot (the first of `writes` for a block unit)
+  int variable = -1;      // ModelVariable written (the first, for a block unit)
+  int discrete = -1;      // index into Model::discrete, or -1 (continuous)
+  bool initial = false;   // INITIAL section
+  int block = -1;         // index into Model::blocks() for a block unit
+  int unit = -1;          // the unit of that block
+  std::vector<uint32_t> writes;  // every slot written
+};
+
+// A native block in the model, with the slot of each of its variables.
+struct BlockInstance {
+  std::shared_ptr<Block> block;
+  int system = -1;
+  std::vector<uint32_t> slots;
+};
+
+struct DiscreteSystem {
+  int system = -1;
+  std::vector<uint32_t> states, next;  // state slots and their NEW slots
+  uint32_t tsamp = 0;
+};
+
+// A part of the event program: continuous statements, or the statements of
+// one discrete system (run only when it is due).
+struct EventSegment {
+  int discrete = -1;
+  Tape tape;
+};
+
+class Model {
+ public:
+  static std::shared_ptr<const Model> assemble(std::vector<CheckedSystemPtr> systems,
+                                               Diagnostics& diags);
+
+  const std::vector<CheckedSystemPtr>& systems() const { return systems_; }
+  const std::vector<ModelVariable>& variables() const { return variables_; }
+  const std::vector<Statement>& statements() const { return statements_; }
+
+  int find_system(std::string_view key) const;
+  // Variables named `key` in any system (several when names are shared).
+  std::vector<int> find_variables(std::string_view key) const;
+  // The variables a bare name can mean: those named `key`, except that an
+  // input connected from elsewhere gives way to the variable it copies
+  // (theta1 is ThreeLinkSys's state, not MQValue's input fed from it), and
+  // the TIME variables of several systems count as one.
+  std::vector<int> resolve_name(std::string_view key) const;
+  int find_variable(std::string_view key, int system) const;
+  std::string qualified_name(int variable) const;  // "theta1[ThreeLinkSys]"
+  // The shortest unambiguous name: "theta1", or "x[proc]" when shared.
+  std::string display_name(int variable) const;
+
+  size_t slot_count() const { return initial_slots_.size(); }
+  const std::vector<double>& initial_slots() const { return initial_slots_; }
+  uint32_t time_slot() const { return time_slot_; }
+
+  // Continuous states: variable indices, slots of values and derivatives.
+  const std::vector<int>& state_variables() const { return state_vars_; }
+  const std::vector<uint32_t>& state_slots() const { return state_slots_; }
+  const std::vector<uint32_t>& derivative_slots() const { return derivative_slots_; }
+  const std::vector<DiscreteSystem>& discrete() const { return discrete_; }
+  // Discrete state variables (for initial values).
+  const std::vector<int>& discrete_state_variables() const { return discrete_vars_; }
+
+  const std::vector<BlockInstance>& blocks() const { return blocks_; }
+  const std::vector<BlockCall>& calls() const { return calls_; }
+
+  const Tape& per_run() const { return per_run_; }  // parameters -> derived constants
+  const Tape& rhs() const { return rhs_; }          // what derivatives and roots need
+  const Tape& rest() const { return rest_; }        // everything else continuous
+  const std::vector<EventSegment>& events() const { return events_; }
+  const std::vector<Mode>& modes() const { return modes_; }
+  int root_count() const { return n_roots_; }
+
+  // Statement indices in global evaluation order; whether one is part of
+  // the right-hand-side tape.
+  const std::vector<int>& order() const { return order_; }
+  bool in_rhs(int statement) const { return in_rhs_[statement] != 0; }
+
+  // Statements in evaluation order with the tape each went to, for
+  // `list sorted` and tests.
+  std::string sorted_listing() const;
+  // "file:line" of a statement.
+  std::string statement_place(int statement) const;
+
+ private:
+  friend class ModelBuilder;
+
+  std::vector<CheckedSystemPtr> systems_;
+  std::vector<ModelVariable> variables_;
+  std::vector<Statement> statements_;
+  std::vector<int> order_;                 // statements in global order
+  std::vector<char> in_rhs_;               // per statement
+  std::vector<std::vector<int>> system_vars_;  // per system: var -> variable index
+  std::vector<double> initial_slots_;
+  uint32_t time_slot_ = 0;
+  std::vector<int> state_vars_, discrete_vars_;
+  std::vector<uint32_t> state_slots_, derivative_slots_;
+  std::vector<DiscreteSystem> discrete_;
+  Tape per_run_, rhs_, rest_;
+  std::vector<EventSegment> events_;
+  std::vector<Mode> modes_;
+  int n_roots_ = 0;
+  std::vector<BlockInstance> blocks_;
+  std::vector<BlockCall> calls_;  // the tapes' Op::Call targets
+};
+
+using ModelPtr = std::shared_ptr<const Model>;
+
+}  // namespace clyde::interp

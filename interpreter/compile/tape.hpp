@@ -1,0 +1,67 @@
+// The evaluation tape: a flat list of operations over a slot array (all
+// variables, constants and temporaries of a model), so that evaluating a
+// model while integrating never walks a syntax tree.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "interpreter/ops/ops.hpp"
+
+namespace clyde::interp {
+
+struct Instr {
+  Op op;
+  uint32_t dst;
+  uint32_t a, b, c;  // operand slots; for locked operations c is the mode index
+};
+
+// A discontinuous operation whose branch is locked between solver events.
+// Its value changes only when the solver has located, by root finding, the
+// time where one of its root functions crosses zero.
+struct Mode {
+  Op op;             // the locked operation (LtM ... FloorM)
+  uint32_t a, b;     // operand slots (b unused by AbsM, SignM, FloorM)
+  int first_root;    // index of its first root function
+  int n_roots;       // 2 for FloorM, otherwise 1
+  uint32_t where;    // index into the model's statement table (for reports)
+};
+
+class Block;
+
+// What an Op::Call instruction runs: a unit of a native block, with the
+// slots of the block's variables.
+struct BlockCall {
+  Block* block = nullptr;
+  int unit = 0;
+  const uint32_t* slots = nullptr;
+};
+
+struct Tape {
+  std::vector<Instr> code;
+  const std::vector<BlockCall>* calls = nullptr;  // owned by the model
+  size_t size() const { return code.size(); }
+  bool empty() const { return code.empty(); }
+};
+
+// Evaluates with every mode locked at its current value.
+void run(const Tape& tape, double* slots, const double* modes);
+
+// Evaluates afresh, writing each mode's value from its operands, or from
+// `forced` where forced[i] is not NaN (after a root crossing the operands sit
+// on the switching point and the crossing's direction decides).
+void run_updating(const Tape& tape, double* slots, double* modes, const double* forced);
+
+// Root function values of every mode (as many as Mode::n_roots each).
+void mode_roots(const std::vector<Mode>& modes, const double* slots,
+                const double* mode_values, double* g);
+
+// The mode value implied by root function `which` of `mode` having crossed
+// zero rising (+1) or falling (-1).
+double mode_after_crossing(const Mode& mode, double current, int which, int direction);
+
+// One line per instruction, for `list tape` and tests.
+std::string disassemble(const Tape& tape);
+
+}  // namespace clyde::interp

@@ -1,0 +1,58 @@
+#include "interpreter/plot/plot_state.hpp"
+
+namespace clyde::interp {
+
+void PlotState::split(int rows, int cols, int select) {
+  if (rows != rows_ || cols != cols_) {
+    rows_ = rows;
+    cols_ = cols;
+    panels_.assign(static_cast<size_t>(rows * cols), PanelState{});
+  }
+  current_ = select - 1;
+}
+
+bool PlotState::empty() const {
+  for (const PanelState& p : panels_)
+    if (!p.curves.empty()) return false;
+  return true;
+}
+
+Figure PlotState::figure(const std::deque<StoredRun>& runs) const {
+  Figure f;
+  f.rows = rows_;
+  f.cols = cols_;
+  const int latest = runs.empty() ? 0 : runs.back().number;
+  for (const PanelState& p : panels_) {
+    Panel panel;
+    panel.title = p.title;
+    panel.xrange = p.xrange;
+    panel.yrange = p.yrange;
+    bool phase = false;
+    for (const Curve& c : p.curves) {
+      const StoredRun* run = nullptr;
+      for (const StoredRun& r : runs)
+        if (r.number == c.run) run = &r;
+      if (!run) continue;
+      const Results& res = *run->results;
+      const int yc = res.column_of(c.y);
+      const int xc = c.x ? res.column_of(*c.x) : -1;
+      if (yc < 0 || (c.x && xc < 0)) continue;
+      Series s;
+      s.age = latest - c.run;
+      s.label = res.names[static_cast<size_t>(yc)] +
+                (c.x ? "(" + res.names[static_cast<size_t>(xc)] + ")" : std::string()) +
+                (s.age > 0 ? " (run " + std::to_string(c.run) + ")" : std::string());
+      for (size_t i = 0; i < res.rows(); ++i) {
+        s.x.push_back(c.x ? res.at(i, static_cast<size_t>(xc)) : res.time[i]);
+        s.y.push_back(res.at(i, static_cast<size_t>(yc)));
+      }
+      phase = phase || c.x.has_value();
+      panel.series.push_back(std::move(s));
+    }
+    if (!panel.series.empty() && !phase) panel.xlabel = "t";
+    f.panels.push_back(std::move(panel));
+  }
+  return f;
+}
+
+}  // namespace clyde::interp

@@ -1,0 +1,65 @@
+#include "interpreter/repl/completion.hpp"
+
+#include <algorithm>
+
+#include "interpreter/system/block.hpp"
+#include "interpreter/session/commands.hpp"
+#include "interpreter/repl/line_reader.hpp"
+
+namespace clyde::interp {
+namespace {
+
+bool starts_with(const std::string& name, const std::string& prefix) {
+  return name.size() >= prefix.size() && ast::lower(name.substr(0, prefix.size())) == ast::lower(prefix);
+}
+
+}  // namespace
+
+std::vector<std::string> complete(const Session& session, const std::string& line, size_t cursor) {
+  const size_t start = completion_word_start(line, cursor);
+  std::string word = line.substr(start, cursor - start);
+  const bool quoted = !word.empty() && (word[0] == '\'' || word[0] == '"');
+  if (quoted) word.erase(0, 1);
+  std::vector<std::string> out;
+  auto add = [&](const std::string& name) {
+    if (starts_with(name, word) && std::find(out.begin(), out.end(), name) == out.end())
+      out.push_back(name);
+  };
+  const size_t first = line.find_first_not_of(" \t");
+  if (first == std::string::npos || first >= start) {  // the command itself
+    for (const CommandInfo& c : command_table()) add(std::string(c.name));
+    add("macro");
+    for (const std::string& m : session.macro_names()) add(m);
+    return out;
+  }
+  if (start > 0 && line[start - 1] == '[') {  // x[sys: the loaded systems
+    if (session.model())
+      for (const auto& sys : session.model()->systems()) add(sys->name + "]");
+    return out;
+  }
+  const size_t verb_end = line.find_first_of(" \t", first);
+  const std::string verb = ast::lower(line.substr(first, verb_end - first));
+  const bool files = verb == "syst" || verb == "export" || verb == "hcopy" || verb == "list" ||
+                     verb == "get" || verb == "save" || verb == "import" || quoted;
+  if (verb == "help") {
+    for (const CommandInfo& c : command_table()) add(std::string(c.name));
+    return out;
+  }
+  if (verb == "syst")
+    for (const std::string& b : block_type_names()) add(b);
+  if (!files && session.model())
+    for (const ModelVariable& v : session.model()->variables()) add(v.name);
+  if (verb == "disp") {
+    add("solver");
+    add("events");
+    add("runs");
+  }
+  if (files || out.empty())
+    for (const std::string& f : complete_file_names(word))
+      out.push_back(f.find(' ') != std::string::npos || quoted
+                        ? "'" + f + (f.ends_with("/") ? "" : "'")
+                        : f);
+  return out;
+}
+
+}  // namespace clyde::interp

@@ -1,0 +1,78 @@
+// A model as an ODE for the integrator: y' = f(t, y) evaluated by the
+// right-hand-side tape over a run's slots, with the locked modes' root
+// functions. Non-finite derivatives are reported as recoverable failures and
+// the slots of that evaluation kept, so a failure can name what went bad.
+#pragma once
+
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "interpreter/system/block.hpp"
+#include "interpreter/solvers/integrator.hpp"
+#include "interpreter/compile/model.hpp"
+#include "interpreter/run/simulator.hpp"
+
+namespace clyde::interp {
+
+class ModelOde final : public OdeProblem {
+ public:
+  ModelOde(const Model& m, RunState& st, const std::atomic<bool>* interrupt = nullptr)
+      : m_(m), st_(st), interrupt_(interrupt) {}
+
+  // Puts time and continuous states into the slots.
+  void load(double t, const double* y) {
+    double* s = st_.slots.data();
+    s[m_.time_slot()] = t;
+    const auto& states = m_.state_slots();
+    for (size_t i = 0; i < states.size(); ++i) s[states[i]] = y[i];
+  }
+
+  int rhs(double t, const double* y, double* ydot) override {
+    ++calls;
+    if (interrupt_ && interrupt_->load(std::memory_order_relaxed)) return -1;
+    load(t, y);
+    run(m_.rhs(), st_.slots.data(), st_.modes.data());
+    const auto& ders = m_.derivative_slots();
+    bool finite = true;
+    for (size_t i = 0; i < ders.size(); ++i) {
+      ydot[i] = st_.slots[ders[i]];
+      finite = finite && std::isfinite(ydot[i]);
+    }
+    if (finite) return 0;
+    bad_time = t;
+    bad_slots = st_.slots;
+    return 1;  // recoverable: a smaller step may avoid it
+  }
+
+  int roots(double t, const double* y, double* g) override {
+    load(t, y);
+    run(m_.rhs(), st_.slots.data(), st_.modes.data());
+    mode_roots(m_.modes(), st_.slots.data(), st_.modes.data(), g);
+    return 0;
+  }
+
+  long calls = 0;
+  double bad_time = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> bad_slots;  // the slots of the last non-finite evaluation
+
+ private:
+  const Model& m_;
+  RunState& st_;
+  const std::atomic<bool>* interrupt_;
+};
+
+// Writes every parameter's current value (set or default) into the slots.
+void set_parameters(const Model& m, RunState& st, const Overrides& parameters);
+
+// Evaluates what depends on parameters only: the per-run tape, and each
+// block's start(). Returns "" or why the run cannot begin.
+std::string start_run(const Model& m, RunState& st);
+
+// Prepares a fresh run state: slots with defaults, the given parameter
+// values, initial values, then start_run(). Returns "" or an error.
+std::string prepare_run(const Model& m, RunState& st, const Overrides& parameters,
+                        const Overrides& initial_values, double t0);
+
+}  // namespace clyde::interp

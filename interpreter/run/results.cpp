@@ -1,0 +1,73 @@
+#include "interpreter/run/results.hpp"
+
+#include <charconv>
+#include <cmath>
+
+#include "lang/ast.hpp"
+
+namespace clyde::interp {
+
+int Results::column_of(std::string_view name) const {
+  const std::string key = ast::lower(name);
+  for (size_t i = 0; i < names.size(); ++i)
+    if (ast::lower(names[i]) == key) return static_cast<int>(i);
+  return -1;
+}
+
+namespace {
+
+// Full precision, locale-independent ("%.17g" semantics via to_chars).
+std::string full_precision(double x) {
+  if (std::isnan(x)) return "nan";
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  char buf[64];
+  auto r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::general, 17);
+  return std::string(buf, r.ptr);
+}
+
+template <typename Row>
+void write_rows(std::ostream& out, const Results& r, const std::vector<int>& columns,
+                char sep, Row&& header) {
+  std::vector<int> cols = columns;
+  if (cols.empty())
+    for (size_t i = 0; i < r.columns(); ++i) cols.push_back(static_cast<int>(i));
+  header(cols);
+  std::string line;
+  for (size_t row = 0; row < r.rows(); ++row) {
+    line = full_precision(r.time[row]);
+    for (int c : cols) {
+      line += sep;
+      line += full_precision(r.at(row, static_cast<size_t>(c)));
+    }
+    line += '\n';
+    out << line;
+  }
+}
+
+}  // namespace
+
+void write_csv(std::ostream& out, const Results& r, const std::vector<int>& columns) {
+  write_rows(out, r, columns, ',', [&](const std::vector<int>& cols) {
+    out << r.time_name;
+    for (int c : cols) out << ',' << r.names[static_cast<size_t>(c)];
+    out << '\n';
+  });
+}
+
+void write_simnon(std::ostream& out, const Results& r, const std::vector<int>& columns) {
+  write_rows(out, r, columns, ' ', [&](const std::vector<int>& cols) {
+    out << "\" " << r.time_name;
+    for (int c : cols) out << ' ' << r.names[static_cast<size_t>(c)];
+    out << '\n';
+  });
+}
+
+std::string format_number(double x) {
+  if (std::isnan(x)) return "nan";
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  char buf[64];
+  auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, r.ptr);
+}
+
+}  // namespace clyde::interp

@@ -1,0 +1,55 @@
+// The stored outcome of one simulation: the recorded variables at every
+// communication point, the solver's statistics, the events located and, for
+// a failed run, why it stopped (the data up to the failure is kept).
+#pragma once
+
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "interpreter/solvers/integrator.hpp"
+#include "lang/diagnostics.hpp"
+
+namespace clyde::interp {
+
+struct EventRecord {
+  double time = 0;
+  std::string what;  // "x < 1 in dx[proc] (proc.t:7) became false", "sample of pi"
+};
+
+struct Results {
+  std::vector<int> variables;     // model variable indices, one per column
+  std::vector<std::string> names; // column headers (time excluded)
+  std::string time_name = "t";
+  std::vector<double> time;
+  std::vector<double> data;       // row-major: time.size() rows x names.size()
+
+  int number = 0;                    // the run's number in the session (1, 2, ...)
+  std::vector<std::string> changed;  // "m3 = 0.001": parameters and initial values set
+  SolverSettings settings;
+  SolverStats stats;
+  long rhs_calls = 0;          // model right-hand-side evaluations
+  double wall_seconds = 0;
+  double t_start = 0, t_end = 0, t_reached = 0;
+  std::vector<EventRecord> events;
+  // Set when the run stopped early: the message and notes pointing at the
+  // statements that went bad.
+  std::optional<Diagnostic> failure;
+
+  size_t rows() const { return time.size(); }
+  size_t columns() const { return names.size(); }
+  double at(size_t row, size_t column) const { return data[row * names.size() + column]; }
+  int column_of(std::string_view name) const;  // case-insensitive; -1 if absent
+};
+
+// CSV: a header row "t,x,y" then one row per point, '.' decimals and 17
+// significant digits. `columns` selects and orders the columns (all if empty).
+void write_csv(std::ostream& out, const Results& r, const std::vector<int>& columns);
+// SIMNON's layout: a line `" t x y` then whitespace-separated numbers.
+void write_simnon(std::ostream& out, const Results& r, const std::vector<int>& columns);
+
+// Shortest decimal text that reads back to the same double ("0.1", "1e-08").
+std::string format_number(double x);
+
+}  // namespace clyde::interp

@@ -1,0 +1,393 @@
+#include "interpreter/run/simulator.hpp"
+
+#include "interpreter/run/model_ode.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace clyde::interp {
+namespace {
+
+constexpr int kMaxModeIterations = 32;
+
+std::string number(double x) {
+  if (std::isnan(x)) return "nan";
+  std::ostringstream s;
+  s.precision(10);
+  s << x;
+  return s.str();
+}
+
+class Run {
+ public:
+  Run(const Model& m, const SolverSettings& settings, RunState& st, const RunRequest& req,
+      const std::vector<int>& store, const std::atomic<bool>* interrupt,
+      const std::function<void(double)>& progress)
+      : m_(m), settings_(settings), st_(st), req_(req), store_(store), interrupt_(interrupt),
+        progress_(progress), problem_(m, st, interrupt) {}
+
+  Results go(const Overrides& parameters, const Overrides& initial_values) {
+    const auto wall_start = std::chrono::steady_clock::now();
+    setup_results();
+    initialise(parameters, initial_values);
+    simulate();
+    r_.rhs_calls = problem_.calls;
+    if (integrator_) r_.stats = integrator_->stats();
+    r_.t_reached = t_;
+    st_.t = t_;
+    st_.valid = true;
+    r_.wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    return std::move(r_);
+  }
+
+ private:
+  void setup_results() {
+    r_.settings = settings_;
+    for (int v : store_) {
+      r_.variables.push_back(v);
+      r_.names.push_back(m_.display_name(v));
+    }
+  }
+
+  void initialise(const Overrides& parameters, const Overrides& initial_values) {
+    const bool resume = req_.resume && st_.valid && st_.slots.size() == m_.slot_count();
+    if (resume) {
+      t_ = st_.t;
+      // Parameters take their current values at every start, also when resuming.
+      set_parameters(m_, st_, parameters);
+    } else {
+      t_ = req_.t0;
+      start_error_ = prepare_run(m_, st_, parameters, initial_values, t_);
+    }
+    t_end_ = req_.t1;
+    dt_ = req_.dt > 0 ? req_.dt : (t_end_ - t_) / 1000;
+    r_.t_start = t_;
+    r_.t_end = t_end_;
+    t_start_ = t_;
+
+    y_.resize(m_.state_slots().size());
+    for (size_t i = 0; i < y_.size(); ++i) y_[i] = st_.slots[m_.state_slots()[i]];
+    st_.slots[m_.time_slot()] = t_;
+    if (resume) start_error_ = start_run(m_, st_);
+    if (start_error_.empty()) update_modes({});
+  }
+
+  // Re-evaluates every mode at (t_, y_); `forced` holds the values decided
+  // by crossing directions. Repeats while a change of one mode changes
+  // another.
+  void update_modes(const std::vector<double>& forced) {
+    if (m_.modes().empty()) return;
+    const double* f = forced.empty() ? nullptr : forced.data();
+    std::vector<double> before;
+    for (int i = 0; i < kMaxModeIterations; ++i) {
+      before = st_.modes;
+      problem_.load(t_, y_.data());
+      run_updating(m_.rhs(), st_.slots.data(), st_.modes.data(), f);
+      if (before == st_.modes) return;
+    }
+  }
+
+  // Evaluates everything at (t_, y_) and appends a row.
+  void record() {
+    problem_.load(t_, y_.data());
+    run(m_.rhs(), st_.slots.data(), st_.modes.data());
+    run(m_.rest(), st_.slots.data(), st_.modes.data());
+    r_.time.push_back(t_);
+    for (int v : store_) r_.data.push_back(st_.slots[m_.variables()[v].slot]);
+  }
+
+  bool any_due() const {
+    for (double ts : st_.next_sample)
+      if (ts == t_) return true;
+    return false;
+  }
+
+  double next_sample() const {
+    double t = std::numeric_limits<double>::infinity();
+    for (double ts : st_.next_sample)
+      if (ts > t_ && ts < t) t = ts;
+    return t;
+  }
+
+  // Runs the discrete systems due at t_; false after a failure.
+  bool sample() {
+    std::vector<char> due(m_.discrete().size());
+    for (size_t d = 0; d < due.size(); ++d) due[d] = st_.next_sample[d] == t_;
+    problem_.load(t_, y_.data());
+    for (const EventSegment& seg : m_.events())
+      if (seg.discrete < 0 || due[seg.discrete]) run(seg.tape, st_.slots.data(), st_.modes.data());
+    for (size_t d = 0; d < due.size(); ++d) {
+      if (!due[d]) continue;
+      const DiscreteSystem& ds = m_.discrete()[d];
+      for (size_t i = 0; i < ds.states.size(); ++i) st_.slots[ds.states[i]] = st_.slots[ds.next[i]];
+      const double next = st_.slots[ds.tsamp];
+      const CheckedSystem& sys = *m_.systems()[ds.system];
+      if (!(next > t_)) {
+        fail("the sampling time of " + sys.kind_text() + " did not advance: " +
+                 sys.vars[sys.tsamp_var].name + " = " + number(next) + " at t = " + number(t_),
+             {});
+        return false;
+      }
+      st_.next_sample[d] = next;
+    }
+    update_modes({});
+    return true;
+  }
+
+  // Notes pointing at the first statements whose values are not finite in
+  // `slots`, and their operands' values.
+  std::vector<Diagnostic> bad_value_notes(const std::vector<double>& slots) const {
+    std::vector<Diagnostic> notes;
+    for (int i : m_.order()) {
+      const Statement& st = m_.statements()[i];
+      if (!st.ast) {  // a block unit: name what it wrote
+        std::string bad;
+        for (uint32_t w : st.writes)
+          if (!std::isfinite(slots[w]))
+            for (size_t v = 0; v < m_.variables().size(); ++v)
+              if (m_.variables()[v].slot == w && m_.variables()[v].system == st.system)
+                bad += (bad.empty() ? "" : ", ") + m_.qualified_name(static_cast<int>(v)) + " = " +
+                       number(slots[w]);
+        if (bad.empty()) continue;
+        Diagnostic n;
+        n.severity = Severity::Note;
+        n.message = "the block " + m_.systems()[st.system]->name + " computed " + bad;
+        notes.push_back(n);
+        if (notes.size() >= 3) break;
+        continue;
+      }
+      if (std::isfinite(slots[st.target])) continue;
+      const CheckedSystem& sys = *m_.systems()[st.system];
+      std::string operands;
+      for_each_ref(st.ast->value, [&](const ast::Ref& r) {
+        const int v = r.system ? m_.find_variable(r.name.key, m_.find_system(r.system->key))
+                               : m_.find_variable(r.name.key, st.system);
+        if (v < 0) return;
+        const std::string item = r.name.text + " = " + number(slots[m_.variables()[v].slot]);
+        if (operands.find(item) == std::string::npos)
+          operands += (operands.empty() ? "" : ", ") + item;
+      });
+      Diagnostic n;
+      n.severity = Severity::Note;
+      n.source = sys.source;
+      n.offset = st.ast->target.name.offset;
+      n.length = st.ast->target.name.length();
+      n.message = m_.qualified_name(st.variable) + " = " + number(slots[st.target]) +
+                  (operands.empty() ? "" : " (with " + operands + ")");
+      notes.push_back(n);
+      if (notes.size() >= 3) break;
+    }
+    return notes;
+  }
+
+  void fail(std::string message, std::vector<Diagnostic> notes) {
+    Diagnostic d;
+    d.message = std::move(message);
+    d.notes = std::move(notes);
+    r_.failure = d;
+  }
+
+  // Derivatives at the start must be finite, or no solver can begin.
+  bool check_start() {
+    if (y_.empty()) return true;
+    std::vector<double> ydot(y_.size());
+    if (problem_.rhs(t_, y_.data(), ydot.data()) == 0) return true;
+    std::string which;
+    const auto& sv = m_.state_variables();
+    for (size_t i = 0; i < ydot.size(); ++i)
+      if (!std::isfinite(ydot[i]))
+        which += (which.empty() ? "" : ", ") + std::string("d/dt ") + m_.display_name(sv[i]);
+    fail("at t = " + number(t_) + " (the start) the derivatives are not finite: " + which,
+         bad_value_notes(problem_.bad_slots));
+    return false;
+  }
+
+  void restart() {
+    if (integrator_) integrator_->start(t_, y_.data());
+  }
+
+  void on_root() {
+    const std::vector<int> dirs = integrator_->root_directions();
+    std::vector<double> forced(m_.modes().size(), std::numeric_limits<double>::quiet_NaN());
+    for (size_t i = 0; i < m_.modes().size(); ++i) {
+      const Mode& mode = m_.modes()[i];
+      for (int k = 0; k < mode.n_roots; ++k) {
+        const int dir = dirs[mode.first_root + k];
+        if (dir == 0) continue;
+        forced[i] = mode_after_crossing(mode, st_.modes[i], k, dir);
+        if (r_.events.size() < kMaxEventsKept) {
+          const Statement& st = m_.statements()[mode.where];
+          r_.events.push_back({t_, std::string(op_name(mode.op)) + " in " +
+                                       m_.qualified_name(st.variable) + " (" +
+                                       m_.statement_place(static_cast<int>(mode.where)) + ") -> " +
+                                       number(forced[i])});
+        }
+      }
+    }
+    update_modes(forced);
+  }
+
+  void simulate() {
+    if (settings_.step == 0 && is_fixed_step(settings_.method)) settings_.step = dt_;
+    r_.settings = settings_;
+    if (!start_error_.empty()) {
+      fail(start_error_, {});
+      return;
+    }
+    const bool fresh = !(req_.resume && st_.valid);
+    if (fresh && !m_.discrete().empty() && any_due() && !sample()) {
+      record();
+      return;
+    }
+    if (!check_start()) {
+      record();
+      return;
+    }
+    record();
+    if (!y_.empty()) {
+      integrator_ = Integrator::create(settings_, problem_, static_cast<int>(y_.size()),
+                                       m_.root_count());
+      integrator_->start(t_, y_.data());
+    }
+    // Communication points t_start + k dt, the last one exactly t_end.
+    const double span = t_end_ - t_start_;
+    const long n_points = std::max<long>(1, static_cast<long>(std::ceil(span / dt_ - 1e-9)));
+    long k = 1;
+    auto output_time = [&](long i) { return i >= n_points ? t_end_ : t_start_ + static_cast<double>(i) * dt_; };
+
+    while (t_ < t_end_) {
+      if (interrupt_ && interrupt_->load()) {
+        fail("interrupted at t = " + number(t_), {});
+        return;
+      }
+      const double tout = output_time(k);
+      const double tsample = next_sample();
+      const double tstop = std::min(tsample, t_end_);
+      const double target = std::min(tout, tstop);
+      StepStatus status = StepStatus::Stopped;
+      if (integrator_) {
+        status = integrator_->advance(target, tstop, t_, y_.data());
+      } else {
+        t_ = target;
+        status = target == tstop ? StepStatus::Stopped : StepStatus::Reached;
+      }
+      if (status == StepStatus::Failed) {
+        solver_failed();
+        return;
+      }
+      if (status == StepStatus::Reached) t_ = tout;
+      if (status == StepStatus::Stopped) t_ = tstop;
+      if (progress_) progress_(t_);
+      bool changed = false;
+      if (status == StepStatus::Root) {
+        // A model that switches again and again without time advancing
+        // (chattering) would never finish.
+        same_time_roots_ = t_ == last_root_time_ ? same_time_roots_ + 1 : 0;
+        last_root_time_ = t_;
+        if (same_time_roots_ > kMaxRootsAtOneTime) {
+          fail("at t = " + number(t_) + " the model switched " +
+                   std::to_string(kMaxRootsAtOneTime) +
+                   " times without time advancing (chattering); see 'disp events'",
+               {});
+          record();
+          return;
+        }
+        on_root();
+        changed = true;
+      }
+      if (t_ == tsample) {
+        if (!sample()) {
+          record();
+          return;
+        }
+        changed = true;
+      }
+      if (t_ == tout) {
+        record();
+        ++k;
+      }
+      if (changed && t_ < t_end_) restart();
+    }
+  }
+
+  void solver_failed() {
+    const double t = integrator_->current_time();
+    const double h = integrator_->current_step();
+    std::string msg = "the simulation stopped at t = " + number(t) + " (step size " + number(h) +
+                      "): " + integrator_->failure();
+    std::vector<Diagnostic> notes;
+    if (interrupt_ && interrupt_->load()) {
+      msg = "interrupted at t = " + number(t);
+    } else if (!problem_.bad_slots.empty()) {
+      msg += "; values stopped being finite at t = " + number(problem_.bad_time);
+      notes = bad_value_notes(problem_.bad_slots);
+    }
+    fail(msg, notes);
+    // Keep the point the solver reached, so the data ends where it stopped.
+    if (!r_.time.empty() && t_ > r_.time.back()) record();
+  }
+
+  static constexpr size_t kMaxEventsKept = 10000;
+  static constexpr int kMaxRootsAtOneTime = 100;
+  int same_time_roots_ = 0;
+  double last_root_time_ = std::numeric_limits<double>::quiet_NaN();
+
+  const Model& m_;
+  SolverSettings settings_;
+  RunState& st_;
+  const RunRequest& req_;
+  const std::vector<int>& store_;
+  const std::atomic<bool>* interrupt_;
+  const std::function<void(double)>& progress_;
+  ModelOde problem_;
+  std::unique_ptr<Integrator> integrator_;
+  std::vector<double> y_;
+  double t_ = 0, t_start_ = 0, t_end_ = 0, dt_ = 0;
+  std::string start_error_;  // a block refused to start
+  Results r_;
+};
+
+}  // namespace
+
+void set_parameters(const Model& m, RunState& st, const Overrides& parameters) {
+  for (size_t i = 0; i < m.variables().size(); ++i) {
+    const ModelVariable& v = m.variables()[i];
+    if (!v.parameter) continue;
+    auto it = parameters.find(static_cast<int>(i));
+    st.slots[v.slot] = it != parameters.end() ? it->second : v.default_value;
+  }
+}
+
+std::string start_run(const Model& m, RunState& st) {
+  run(m.per_run(), st.slots.data(), st.modes.data());
+  for (const BlockInstance& b : m.blocks()) {
+    BlockValues values(st.slots.data(), b.slots.data());
+    std::string error = b.block->start(values);
+    if (!error.empty()) return m.systems()[b.system]->name + ": " + error;
+  }
+  return "";
+}
+
+std::string prepare_run(const Model& m, RunState& st, const Overrides& parameters,
+                        const Overrides& initial_values, double t0) {
+  st.slots = m.initial_slots();
+  st.modes.assign(m.modes().size(), 0.0);
+  st.next_sample.assign(m.discrete().size(), t0);
+  st.t = t0;
+  for (const auto& [v, value] : initial_values) st.slots[m.variables()[v].slot] = value;
+  set_parameters(m, st, parameters);
+  st.slots[m.time_slot()] = t0;
+  return start_run(m, st);
+}
+
+Results Simulator::run(RunState& state, const Overrides& parameters,
+                       const Overrides& initial_values, const RunRequest& request,
+                       const std::vector<int>& store, const std::atomic<bool>* interrupt) {
+  Run r(model_, settings_, state, request, store, interrupt, progress);
+  return r.go(parameters, initial_values);
+}
+
+}  // namespace clyde::interp

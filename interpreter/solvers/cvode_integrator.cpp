@@ -1,0 +1,122 @@
+// CVODE behind the Integrator interface: creating and configuring the solver
+// (BDF or Adams, Newton with a dense DQ Jacobian factored by Eigen,
+// tolerances, roots) and the hooks the shared SundialsIntegrator logic calls.
+#include "interpreter/solvers/cvode_integrator.hpp"
+
+#include <cvode/cvode.h>
+#include <cvode/cvode_ls.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <cstdlib>
+#include <stdexcept>
+
+#include "interpreter/solvers/eigen_dense_solver.hpp"
+#include "interpreter/solvers/sundials_integrator.hpp"
+
+namespace clyde::interp {
+
+namespace {
+
+class CvodeIntegrator final : public sundials::SundialsIntegrator {
+ public:
+  CvodeIntegrator(const SolverSettings& settings, OdeProblem& problem,
+                  int n_states, int n_roots)
+      : SundialsIntegrator(settings, problem, n_states, n_roots) {
+    int lmm = settings.method == Method::Bdf ? CV_BDF : CV_ADAMS;
+    mem_.reset(CVodeCreate(lmm, ctx_.get()));
+    if (!mem_) throw std::runtime_error("cannot create the CVODE solver");
+    void* m = mem_.get();
+    // The handler first, so that nothing from the calls below reaches stderr.
+    check_setup(CVodeSetErrHandlerFn(m, on_message, this), "CVodeSetErrHandlerFn");
+    check_setup(CVodeSetUserData(m, this), "CVodeSetUserData");
+    check_setup(CVodeInit(m, rhs_callback, 0.0, y_.get()), "CVodeInit");
+    check_setup(CVodeSStolerances(m, settings.rtol, settings.atol),
+                "CVodeSStolerances");
+
+    // Newton iteration (CVODE's default nonlinear solver) needs a linear
+    // solver; with no Jacobian function CVODE uses difference quotients.
+    jacobian_.reset(SUNDenseMatrix(n_states, n_states, ctx_.get()));
+    if (!jacobian_) throw std::runtime_error("cannot allocate the Jacobian");
+    linear_solver_.reset(sundials::make_eigen_dense_solver(n_states, ctx_.get()));
+    if (!linear_solver_)
+      throw std::runtime_error("cannot create the dense linear solver");
+    check_setup(CVodeSetLinearSolver(m, linear_solver_.get(), jacobian_.get()),
+                "CVodeSetLinearSolver");
+
+    // SUNDIALS reads 0 as "the default, 500"; ours means no limit.
+    long max_steps = settings.max_steps > 0 ? settings.max_steps : -1;
+    check_setup(CVodeSetMaxNumSteps(m, max_steps), "CVodeSetMaxNumSteps");
+    if (settings.step > 0)
+      check_setup(CVodeSetMaxStep(m, settings.step), "CVodeSetMaxStep");
+    if (n_roots > 0) {
+      check_setup(CVodeRootInit(m, n_roots, roots_callback), "CVodeRootInit");
+      // After a restart at a root its function is 0 at t0: that is expected,
+      // not worth a warning.
+      check_setup(CVodeSetNoInactiveRootWarn(m), "CVodeSetNoInactiveRootWarn");
+    }
+  }
+
+  double current_time() const override {
+    double t = 0;
+    CVodeGetCurrentTime(mem_.get(), &t);
+    return t;
+  }
+  double current_step() const override {
+    double h = 0;
+    CVodeGetCurrentStep(mem_.get(), &h);
+    return h;
+  }
+
+ private:
+  // ReInit keeps the options, the linear solver and the root functions.
+  int reinit(double t0) override { return CVodeReInit(mem_.get(), t0, y_.get()); }
+  int set_stop_time(double tstop) override {
+    return CVodeSetStopTime(mem_.get(), tstop);
+  }
+  int solve(double tout, double& t) override {
+    return CVode(mem_.get(), tout, y_.get(), &t, CV_NORMAL);
+  }
+  int root_info(int* found) override { return CVodeGetRootInfo(mem_.get(), found); }
+  double solver_time() const override { return current_time(); }
+
+  Counters counters() const override {
+    void* m = mem_.get();
+    Counters c;
+    long rhs = 0, rhs_jacobian = 0;
+    CVodeGetNumSteps(m, &c.steps);
+    CVodeGetNumRhsEvals(m, &rhs);
+    // The difference-quotient Jacobian calls the right-hand side too.
+    CVodeGetNumLinRhsEvals(m, &rhs_jacobian);
+    c.rhs_evals = rhs + rhs_jacobian;
+    CVodeGetNumErrTestFails(m, &c.error_test_failures);
+    CVodeGetNumNonlinSolvConvFails(m, &c.nonlinear_failures);
+    CVodeGetLastStep(m, &c.last_step);
+    return c;
+  }
+
+  std::string flag_name(int flag) const override {
+    // CVodeGetReturnFlagName returns a malloc'ed string.
+    char* name = CVodeGetReturnFlagName(flag);
+    std::string s = name ? name : "CV_" + std::to_string(flag);
+    std::free(name);
+    return s;
+  }
+
+  // Declared after the base's context and vector, so destroyed before them;
+  // the solver memory goes first, then the linear solver it used.
+  sundials::Matrix jacobian_;
+  sundials::LinearSolver linear_solver_;
+  sundials::SolverMem<CVodeFree> mem_;
+};
+
+}  // namespace
+
+std::unique_ptr<Integrator> make_cvode_integrator(const SolverSettings& settings,
+                                                  OdeProblem& problem,
+                                                  int n_states, int n_roots) {
+  if (settings.method != Method::Bdf && settings.method != Method::Adams)
+    throw std::invalid_argument("make_cvode_integrator: not a CVODE method");
+  return std::make_unique<CvodeIntegrator>(settings, problem, n_states, n_roots);
+}
+
+}  // namespace clyde::interp

@@ -1,0 +1,83 @@
+// PLOT, SHOW, ASHOW, AXES, SPLIT, TEXT and HCOPY at the prompt: the file
+// hcopy writes holds the curves of the runs shown, earlier runs labelled by
+// number; and every command has its section in docs/commands.md, which
+// `help` prints.
+#include "interpreter/session/commands.hpp"
+#include "interpreter/plot/gnuplot.hpp"
+#include "interpreter/session/help_text.hpp"
+#include "tests/interpreter/support/session_fixture.hpp"
+
+namespace clyde::test {
+namespace {
+
+class PlotCommands : public SessionTest {
+ protected:
+  void SetUp() override {
+    SessionTest::SetUp();
+    if (!interp::Gnuplot::find()) GTEST_SKIP() << "gnuplot is not installed";
+    setenv("CLYDE_PLOT", "none", 1);
+    write("decay.t", "CONTINUOUS SYSTEM decay\nSTATE x\nDER dx\ndx = -k*x\nk: 2\nx: 1\nEND\n");
+  }
+  static int count(const std::string& text, const std::string& what) {
+    int n = 0;
+    for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
+  }
+};
+
+TEST_F(PlotCommands, ShowOverlaysANewRunOnTheEarlierOnes) {
+  ASSERT_TRUE(run("syst decay\nsimu 0 1 0.01\nplot x\npar k: 1\nsimu\nshow x\n"
+                  "text 'two rates'\nhcopy out/two.svg"))
+      << err();
+  const std::string svg = read("out/two.svg");
+  EXPECT_EQ(svg.rfind("<?xml", 0), 0u) << svg.substr(0, 100);
+  EXPECT_EQ(count(svg, "<text>x (run 1)</text>"), 1) << "the earlier run, labelled by number";
+  EXPECT_EQ(count(svg, "<text>x</text>"), 1) << "the latest run";
+  EXPECT_EQ(count(svg, "<text>two rates</text>"), 1);
+}
+
+TEST_F(PlotCommands, PlotReplacesAndSplitMakesPanels) {
+  ASSERT_TRUE(run("syst decay\nsimu 0 1 0.01\nsplit 2 1\nplot x\nsplit 2 1 2\nplot dx\nplot x(dx)\n"
+                  "hcopy p.svg"))
+      << err();
+  const std::string svg = read("p.svg");
+  EXPECT_EQ(count(svg, "<text>x</text>"), 1);
+  EXPECT_EQ(count(svg, "<text>dx</text>"), 0) << "plot replaced the second panel's curve";
+  EXPECT_EQ(count(svg, "<text>x(dx)</text>"), 1);
+}
+
+TEST_F(PlotCommands, AxesFixTheRange) {
+  ASSERT_TRUE(run("syst decay\nsimu 0 1 0.01\nplot x\naxes h 0 5 v -1 3\nhcopy a.svg")) << err();
+  const std::string svg = read("a.svg");
+  // Tick labels of the fixed ranges.
+  EXPECT_NE(svg.find("<text> 5</text>"), std::string::npos);
+  EXPECT_NE(svg.find("<text> 3</text>"), std::string::npos);
+  EXPECT_NE(svg.find("<text>-1</text>"), std::string::npos);
+}
+
+TEST_F(PlotCommands, BadPlotsChangeNothing) {
+  EXPECT_FALSE(run("plot x"));
+  EXPECT_NE(err().find("nothing to plot: no simulation has run yet"), std::string::npos) << err();
+  ASSERT_TRUE(run("syst decay\nstore x\nsimu 0 1 0.1\nplot x")) << err();
+  EXPECT_FALSE(run("plot dx"));
+  EXPECT_NE(err().find("'dx' was not stored in the last run"), std::string::npos) << err();
+  EXPECT_FALSE(run("axes h 1 0"));
+  EXPECT_FALSE(run("hcopy x.gif"));
+  ASSERT_TRUE(run("hcopy ok.svg")) << err();
+  EXPECT_NE(read("ok.svg").find("<text>x</text>"), std::string::npos);
+}
+
+TEST(CommandReference, EveryCommandHasItsSection) {
+  for (const interp::CommandInfo& c : interp::command_table())
+    EXPECT_NE(interp::help_section(c.name), "") << c.name << " has no section in docs/commands.md";
+  EXPECT_NE(interp::help_section("macro"), "");
+  EXPECT_EQ(interp::help_section("nosuch"), "");
+  // Examples are indented and lose their fences.
+  const std::string simu = interp::help_section("simu");
+  EXPECT_EQ(simu.rfind("## simu", 0), 0u);
+  EXPECT_EQ(simu.find("```"), std::string::npos);
+  EXPECT_NE(simu.find("\n    > simu 0 1 0.5\n"), std::string::npos) << simu;
+}
+
+}  // namespace
+}  // namespace clyde::test

@@ -1,0 +1,169 @@
+// The session: finding files, macros and their arguments, commands that
+// remember their arguments, interrupting a run, and errors that change
+// nothing.
+#include <chrono>
+#include <cstdlib>
+#include <thread>
+
+#include "blocks/registry.hpp"
+#include "tests/interpreter/support/session_fixture.hpp"
+
+namespace clyde::test {
+namespace {
+
+constexpr const char* kDecay =
+    "CONTINUOUS SYSTEM Decay\nSTATE x\nDER dx\ndx = -k*x\nk: 2\nx: 1\nEND\n";
+
+class SessionCommands : public SessionTest {};
+
+TEST_F(SessionCommands, FilesAreFoundWhateverTheirCase) {
+  write("Decay.t", kDecay);
+  EXPECT_TRUE(run("syst decay")) << err();
+  EXPECT_TRUE(run("syst DECAY.t")) << err();
+  EXPECT_TRUE(run("syst ./Decay")) << err();
+}
+
+TEST_F(SessionCommands, ClydePathIsSearchedAfterTheCurrentDirectory) {
+  std::filesystem::create_directories(dir() / "lib");
+  write("lib/far.t", "CONTINUOUS SYSTEM far\nOUTPUT y\ny = 7\nEND\n");
+  EXPECT_FALSE(run("syst far"));
+  setenv("CLYDE_PATH", (dir() / "nowhere:" ).string().append((dir() / "lib").string()).c_str(), 1);
+  EXPECT_TRUE(run("syst far\nsimu 0 1 1\ndisp y")) << err();
+  unsetenv("CLYDE_PATH");
+  EXPECT_EQ(out(), "y = 7\n");
+}
+
+TEST_F(SessionCommands, MacrosTakeArgumentsAndPassThemOn) {
+  write("decay.t", kDecay);
+  write("outer.t", "MACRO outer rate\ninner rate 'x.csv'\nEND\n");
+  write("inner.t", "MACRO inner k_value file\nsyst decay\nerror 1e-10\npar k: k_value\n"
+                   "simu 0 1 0.5\nexport file\nEND\n");
+  ASSERT_TRUE(run("outer 3")) << err();
+  EXPECT_NEAR(final_value("x"), std::exp(-3.0), 1e-8);
+  EXPECT_NE(read("x.csv").find("t,x,dx\n0,1,-3\n"), std::string::npos) << read("x.csv");
+  EXPECT_FALSE(run("inner 1 a.csv extra"));
+  EXPECT_NE(err().find("the macro inner takes 2 arguments"), std::string::npos) << err();
+}
+
+TEST_F(SessionCommands, AMacroTypedAtThePromptRunsLikeAFile) {
+  write("decay.t", kDecay);
+  ASSERT_TRUE(run("macro twice\nsimu 0 1 1\nsimu\nend\nsyst decay\ntwice")) << err();
+  EXPECT_EQ(results().rows(), 2u);
+  EXPECT_FALSE(run("end"));
+  EXPECT_NE(err().find("END without MACRO"), std::string::npos);
+}
+
+TEST_F(SessionCommands, AMacroCallingItselfIsStopped) {
+  write("loop.t", "MACRO loop\nloop\nEND\n");
+  EXPECT_FALSE(run("loop"));
+  EXPECT_NE(err().find("macros nested more than 64 deep (does loop call itself?)"),
+            std::string::npos)
+      << err();
+}
+
+TEST_F(SessionCommands, SimuRemembersItsInterval) {
+  write("decay.t", kDecay);
+  EXPECT_FALSE(run("syst decay\nsimu"));
+  EXPECT_NE(err().find("no simulation to repeat"), std::string::npos);
+  ASSERT_TRUE(run("simu 0 2 0.5\npar k: 1\nsimu")) << err();
+  EXPECT_EQ(results().rows(), 5u);
+  EXPECT_EQ(results().time.back(), 2.0);
+}
+
+TEST_F(SessionCommands, ErrorsChangeNothing) {
+  write("decay.t", kDecay);
+  ASSERT_TRUE(run("syst decay\npar k: 3\nstore x\nerror 1e-9\nalgor bdf")) << err();
+  EXPECT_FALSE(run("par k: 1 nonsense: 2"));  // the whole command is refused
+  EXPECT_FALSE(run("store x dx nonsense"));
+  EXPECT_FALSE(run("error -1"));
+  EXPECT_FALSE(run("algor bogus"));
+  EXPECT_FALSE(run("simu 0 -1"));
+  ASSERT_TRUE(run("par k\nstore\nerror\nalgor")) << err();
+  EXPECT_EQ(out(), "k: 3\nstore x\nerror 1e-09 1e-09  (relative, absolute)\nalgor bdf  (variable step)\n");
+}
+
+TEST_F(SessionCommands, ExportChecksWhatWasStored) {
+  write("decay.t", kDecay);
+  ASSERT_TRUE(run("syst decay\nstore x\nsimu 0 1 0.5")) << err();
+  EXPECT_FALSE(run("export a.csv dx"));
+  EXPECT_NE(err().find("'dx' was not stored in the last run"), std::string::npos) << err();
+  ASSERT_TRUE(run("export 'with space/a b.csv' t x")) << err();
+  EXPECT_EQ(read("with space/a b.csv").substr(0, 8), "t,x\n0,1\n");
+}
+
+TEST_F(SessionCommands, AnInterruptStopsTheRunAndKeepsItsResults) {
+  write("decay.t", kDecay);
+  ASSERT_TRUE(run("syst decay\nalgor rk4 1e-6")) << err();
+  std::thread stopper([&] {
+    while (!session().simulating()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    session().interrupt_flag() = true;
+  });
+  EXPECT_FALSE(run("simu 0 1000 0.001"));
+  stopper.join();
+  EXPECT_NE(err().find("simulation failed: interrupted at t = "), std::string::npos) << err();
+  ASSERT_GT(results().rows(), 1u);
+  EXPECT_LT(results().time.back(), 1000.0);
+  ASSERT_TRUE(run("export part.csv")) << err();
+}
+
+TEST_F(SessionCommands, HelpComesFromTheCommandTable) {
+  ASSERT_TRUE(run("help"));
+  for (const char* c : {"syst", "par", "init", "store", "simu", "algor", "error", "disp",
+                        "export", "list", "help", "stop", "macro"})
+    EXPECT_NE(out().find("  " + std::string(c) + " "), std::string::npos) << c;
+  EXPECT_FALSE(run("help simmu"));
+  EXPECT_NE(err().find("no command 'simmu' (did you mean 'simu'?)"), std::string::npos);
+}
+
+TEST_F(SessionCommands, GetTakesAllOrNothing) {
+  write("decay.t", kDecay);
+  write("bad.par", "par k: 5\npar nosuch: 1\n");
+  write("notpar.par", "par k: 5\nsimu 0 1\n");
+  ASSERT_TRUE(run("syst decay\npar k: 3")) << err();
+  EXPECT_FALSE(run("get bad"));
+  EXPECT_NE(err().find("bad.par:2:5: error: no variable named 'nosuch'"), std::string::npos) << err();
+  EXPECT_FALSE(run("get notpar.par"));
+  EXPECT_NE(err().find("notpar.par:2:1: error: a parameter file holds only PAR and INIT commands"),
+            std::string::npos)
+      << err();
+  ASSERT_TRUE(run("par k")) << err();
+  EXPECT_EQ(out(), "k: 3\n");
+}
+
+TEST_F(SessionCommands, ImportedDataIsInterpolatedAndHeld) {
+  blocks::register_all();  // `import` is a native block, found through the registry
+  write("data.csv", "t,u\n0,0\n1,10\n2,0\n");
+  write("bad.csv", "t,u,u\n0,1\n0,x,2\n");
+  ASSERT_TRUE(run("syst data.csv\nsimu 0 3 0.25\n")) << err();
+  const interp::Results& r = results();
+  const int u = r.column_of("u");
+  ASSERT_GE(u, 0);
+  EXPECT_DOUBLE_EQ(r.at(1, u), 2.5);   // t = 0.25
+  EXPECT_DOUBLE_EQ(r.at(6, u), 5.0);   // t = 1.5
+  EXPECT_DOUBLE_EQ(r.at(12, u), 0.0);  // t = 3, held after the last row
+  EXPECT_FALSE(run("syst bad.csv"));
+  EXPECT_NE(err().find("bad.csv:1:5: error: a second column named 'u'"), std::string::npos) << err();
+}
+
+TEST_F(SessionCommands, LoopsAndJumpsRunInMacros) {
+  write("count.t", "MACRO count n\nlet s = 0\nfor i = 1 to n\nlet s = s + i\nnext i\n"
+                   "label twice\nlet s = 2*s\nif s < 100 goto twice\nwrite s\nEND\n");
+  ASSERT_TRUE(run("count 4")) << err();
+  EXPECT_EQ(out(), "160\n");  // 10, 20, 40, 80, 160
+  EXPECT_FALSE(run("for i = 1 to 3"));
+  EXPECT_NE(err().find("FOR without NEXT"), std::string::npos) << err();
+  write("nolabel.t", "MACRO nolabel\ngoto nowhere\nEND\n");
+  EXPECT_FALSE(run("nolabel"));
+  EXPECT_NE(err().find("no label 'nowhere' here"), std::string::npos) << err();
+}
+
+TEST_F(SessionCommands, StopEndsTheCommands) {
+  write("decay.t", kDecay);
+  ASSERT_TRUE(run("syst decay\nstop\nsimu 0 1"));
+  EXPECT_TRUE(session().stopped());
+  EXPECT_EQ(session().results(), nullptr);
+}
+
+}  // namespace
+}  // namespace clyde::test
