@@ -52,7 +52,12 @@ configure_file(session/help_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/help_text_da
 
 # The session: loaded systems, settings, runs, macros, and the commands.
 clyde_room(clyde_session ${I}/session
-           SOURCES session/session.cpp session/commands.cpp session/plot_commands.cpp
+           SOURCES session/session.cpp session/control_flow.cpp session/macros.cpp
+                   session/command_table.cpp session/command_runner.cpp session/search_path.cpp
+                   session/commands/system_commands.cpp session/commands/setting_commands.cpp
+                   session/commands/parameter_files.cpp session/commands/run_commands.cpp
+                   session/commands/result_commands.cpp session/commands/plot_commands.cpp
+                   session/commands/macro_commands.cpp session/commands/help_commands.cpp
                    session/help_text.cpp session/progress_bar.cpp
                    ${CMAKE_CURRENT_BINARY_DIR}/help_text_data.cpp
            PUBLIC clyde_run clyde_plot clyde_lang

@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "interpreter/system/block.hpp"
-#include "interpreter/session/commands.hpp"
+#include "interpreter/session/command_table.hpp"
 #include "interpreter/repl/line_reader.hpp"
 
 namespace clyde::interp {

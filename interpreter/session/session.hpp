@@ -1,11 +1,27 @@
-// The state a user works in: loaded systems and the model built from them,
-// parameter and initial-value settings, the store list, solver settings, the
-// last results, and the macros defined so far. Commands read and change it;
-// a failed command leaves it as it was.
+// The state a user works in, and the one way to read and change it: the
+// loaded systems and the model built from them, parameter and initial-value
+// settings, the store list, solver settings, the kept runs, macros and
+// macro variables. The command handlers, the REPL and the Python module all
+// go through this public interface; nothing reaches inside.
+//
+// Invariants (kept by every member; a member that throws leaves them, and
+// the session, as they were):
+// - model() is null exactly when systems() is empty; it was assembled from
+//   systems() and is never changed, only replaced by load().
+// - parameters() holds only variables the model lets `par` set
+//   (ModelVariable::parameter); initial_values() only continuous or discrete
+//   states; every value in them is finite.
+// - runs() holds at most kKeptRuns runs of the current or an earlier model,
+//   oldest first, numbered 1, 2, ... in the order they ran; results() is the
+//   latest's. A failed run is kept like a completed one.
+// - run_state() is valid only after a run of the current model; load()
+//   invalidates it, and last_request() with it.
 #pragma once
 
 #include <atomic>
+#include <deque>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -13,16 +29,14 @@
 #include <string>
 #include <vector>
 
-#include "interpreter/plot/gnuplot.hpp"
-#include "interpreter/solvers/integrator.hpp"
-#include "interpreter/compile/model.hpp"
 #include "interpreter/plot/plot_state.hpp"
-#include "interpreter/run/results.hpp"
 #include "interpreter/run/simulator.hpp"
 #include "lang/ast.hpp"
 #include "lang/diagnostics.hpp"
 
 namespace clyde::interp {
+
+class Gnuplot;
 
 // One command of a parsed command file.
 struct CommandRef {
@@ -49,9 +63,12 @@ struct Frame {
 
 class Session {
  public:
+  static constexpr size_t kKeptRuns = 8;
+
   Session(std::ostream& out, std::ostream& err);
   ~Session();
 
+  // ---- commands ------------------------------------------------------------
   // Runs a command file given on the command line: plain commands, or macro
   // definitions (then the macro named like the file, or the only one, runs).
   // Stops at the first error; returns false after reporting it.
@@ -63,43 +80,90 @@ class Session {
   bool run_line(const std::string& text, const std::string& origin, int line);
 
   bool stopped() const { return stopped_; }
+  void request_stop() { stopped_ = true; }
   // Whether a MACRO typed at the prompt awaits its END (a continuation prompt).
   bool defining_macro() const { return defining_.has_value(); }
   std::vector<std::string> macro_names() const;
-  // Set from a signal handler to stop a running simulation.
+  // Set from a signal handler to stop a running simulation or macro.
   std::atomic<bool>& interrupt_flag() { return interrupt_; }
   // Whether a simulation is running (so that an interrupt has one to stop).
   bool simulating() const { return simulating_; }
-
-  // ---- used by the command handlers -------------------------------------
   std::ostream& out() { return out_; }
+
+  // ---- systems -------------------------------------------------------------
+  const std::vector<CheckedSystemPtr>& systems() const { return systems_; }
   const ModelPtr& model() const { return model_; }
-  const Results* results() const { return runs_.empty() ? nullptr : runs_.back().results.get(); }
-  const std::deque<StoredRun>& runs() const { return runs_; }
-  const RunState& run_state() const { return run_state_; }
+  // Makes `systems` the loaded model (throws UserError if they do not
+  // assemble). With keep_settings, the parameter and initial-value settings
+  // of variables still there (same system and name) are kept.
+  void load(std::vector<CheckedSystemPtr> systems, bool keep_settings);
+
+  // ---- settings ------------------------------------------------------------
   const Overrides& parameters() const { return parameters_; }
   const Overrides& initial_values() const { return initial_values_; }
+  // Throw UserError (without a place; the caller adds it) for a variable of
+  // the wrong role or a non-finite value.
+  void set_parameter(int var, double value);
+  void set_initial_value(int var, double value);
+  // Puts back settings taken earlier from parameters() / initial_values().
+  void restore_settings(Overrides parameters, Overrides initial_values);
+  // What `par` / `init` would use for a parameter or state: its setting, or
+  // the system's default.
+  double setting(int var) const;
+  // The value of a model variable now: a parameter's setting; after a run,
+  // its value at the end of the run (time: the time reached); before one, a
+  // state's setting. Null when it has none yet (a computed variable before
+  // any run).
+  std::optional<double> current_value(int var) const;
+
+  // The store list as typed (names are re-resolved against each new model).
+  const std::vector<std::string>& store_names() const { return store_; }
+  void set_store_names(std::vector<std::string> names) { store_ = std::move(names); }
+
   const SolverSettings& settings() const { return settings_; }
+  void set_settings(const SolverSettings& s) { settings_ = s; }
+
+  // ---- runs ----------------------------------------------------------------
+  const RunState& run_state() const { return run_state_; }
+  // The last run that did not continue another (what `simu` alone repeats).
+  const std::optional<RunRequest>& last_request() const { return last_run_; }
+  // Runs the model (there must be one) from the settings, recording
+  // `store`; keeps the run (also a failed one: its Results::failure says
+  // why) and returns it. `progress` is called with the time reached.
+  const StoredRun& simulate(const RunRequest& request, const std::vector<int>& store,
+                            const std::function<void(double)>& progress = {});
+  const Results* results() const { return runs_.empty() ? nullptr : runs_.back().results.get(); }
+  const std::deque<StoredRun>& runs() const { return runs_; }
+
+  // ---- macros --------------------------------------------------------------
+  // The text given for a formal of the running macro, if `key` is one.
+  const std::string* macro_argument(const std::string& key) const;
+  // LET and FOR variables, by lower-case name.
+  std::optional<double> macro_variable(const std::string& key) const;
+  void set_macro_variable(const std::string& key, double value) { variables_[key] = value; }
+  // Where names of files are looked for: the current directory, the running
+  // macro's directory, then CLYDE_PATH.
+  std::vector<std::filesystem::path> search_path() const;
+  // The value of a name in a command's expression: a macro argument, a
+  // macro variable (LET, FOR), or a model variable's current value.
+  std::optional<double> name_value(const ast::Ref& ref, const SourcePtr& src, Diagnostics& diags);
+
+  // ---- plotting ------------------------------------------------------------
+  PlotState& plot() { return plot_; }
+  Gnuplot& gnuplot();  // started on first use
 
  private:
-  friend class CommandRunner;
-
-  // Runs commands in order; returns false if any failed (reported). Without
-  // keep_going it stops at the first failure.
+  // The command-file machinery (control_flow.cpp, macros.cpp).
   bool execute_all(const std::shared_ptr<const ast::CommandFile>& file, bool keep_going);
   // Runs a macro body or command file with the macro control flow (LABEL,
   // GOTO, IF ... GOTO, FOR ... NEXT). Without keep_going the first error is
   // thrown; with it each error is reported and the next command runs.
   bool run_body(const std::vector<CommandRef>& body, bool keep_going);
-  // The value of a name in a command's expression: a macro argument, a
-  // macro variable (LET, FOR), or a model variable's current value.
-  std::optional<double> name_value(const ast::Ref& ref, const SourcePtr& src, Diagnostics& diags);
   // Runs one command; throws UserError.
   void execute(const CommandRef& ref);
   void call_macro(const Macro& macro, const CommandRef& call);
   const Macro* find_macro(const std::string& key, const CommandRef& call);
   bool load_command_file(const std::filesystem::path& path, bool keep_going);
-  std::vector<std::filesystem::path> search_path() const;
   void report(const Diagnostics& diags);
 
   std::ostream& out_;
@@ -109,20 +173,18 @@ class Session {
   ModelPtr model_;
   Overrides parameters_;      // model variable -> value set by `par`
   Overrides initial_values_;  // model variable -> value set by `init`
-  std::vector<std::string> store_;  // names as typed (re-resolved after `syst`)
+  std::vector<std::string> store_;
   SolverSettings settings_;
   std::optional<RunRequest> last_run_;
-  std::deque<StoredRun> runs_;  // the last kKeptRuns runs, oldest first
+  std::deque<StoredRun> runs_;
   int run_count_ = 0;
-  static constexpr size_t kKeptRuns = 8;
-  PlotState plot_;
-  std::unique_ptr<Gnuplot> gnuplot_;  // started on the first plot
   RunState run_state_;
+  PlotState plot_;
+  std::unique_ptr<Gnuplot> gnuplot_;
   std::map<std::string, Macro> macros_;
-  std::map<std::string, double> variables_;  // LET and FOR, by lower-case name
+  std::map<std::string, double> variables_;
   std::vector<Frame> frames_;
-  // A macro definition being read (between MACRO and END).
-  std::optional<Macro> defining_;
+  std::optional<Macro> defining_;  // a macro definition being read (MACRO ... END)
   bool stopped_ = false;
   std::atomic<bool> interrupt_{false};
   std::atomic<bool> simulating_{false};

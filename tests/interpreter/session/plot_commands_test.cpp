@@ -2,7 +2,7 @@
 // hcopy writes holds the curves of the runs shown, earlier runs labelled by
 // number; and every command has its section in docs/commands.md, which
 // `help` prints.
-#include "interpreter/session/commands.hpp"
+#include "interpreter/session/command_table.hpp"
 #include "interpreter/plot/gnuplot.hpp"
 #include "interpreter/session/help_text.hpp"
 #include "tests/interpreter/support/session_fixture.hpp"

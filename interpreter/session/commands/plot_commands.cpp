@@ -7,7 +7,8 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "interpreter/session/commands.hpp"
+#include "interpreter/plot/gnuplot.hpp"
+#include "interpreter/session/command_runner.hpp"
 #include "interpreter/text/suggest.hpp"
 #include "lang/ast.hpp"
 
@@ -15,20 +16,15 @@ namespace clyde::interp {
 
 namespace fs = std::filesystem;
 
-Gnuplot& CommandRunner::gnuplot() {
-  if (!s_.gnuplot_) s_.gnuplot_ = std::make_unique<Gnuplot>();
-  return *s_.gnuplot_;
-}
-
 void CommandRunner::draw() {
   // CLYDE_PLOT=window|terminal|none; by default a window or the terminal
   // when stdout is a terminal, nothing in batch runs (HCOPY still writes).
   const char* env = std::getenv("CLYDE_PLOT");
   const std::string mode = env ? ast::lower(env) : (isatty(STDOUT_FILENO) ? "window" : "none");
-  if (mode == "none" || s_.plot_.empty()) return;
+  if (mode == "none" || s_.plot().empty()) return;
   Target target;
   target.kind = mode == "terminal" ? Output::Terminal : Output::Window;
-  const std::string error = gnuplot().render(s_.plot_.figure(s_.runs_), target, s_.out());
+  const std::string error = s_.gnuplot().render(s_.plot().figure(s_.runs()), target, s_.out());
   if (!error.empty()) fail(cmd_.offset, error, cmd_.verb.length());
 }
 
@@ -41,7 +37,7 @@ std::vector<Curve> CommandRunner::curves() {
   auto stored = [&](size_t i, const std::string& name) {
     if (r->column_of(name) >= 0) return;
     // A variable of the model that was not stored, or no variable at all.
-    if (s_.model_) variable(name, "", cmd_.args[i].offset, static_cast<uint32_t>(name.size()));
+    if (s_.model()) variable(name, "", cmd_.args[i].offset, static_cast<uint32_t>(name.size()));
     fail_arg(i, "'" + name + "' was not stored in the last run; add it to the store list and "
                 "simulate again");
   };
@@ -66,20 +62,20 @@ std::vector<Curve> CommandRunner::curves() {
 
 void CommandRunner::plot() {
   std::vector<Curve> c = curves();
-  s_.plot_.current().curves = std::move(c);
+  s_.plot().current().curves = std::move(c);
   draw();
 }
 
 void CommandRunner::show() {
   std::vector<Curve> c = curves();
-  auto& panel = s_.plot_.current().curves;
+  auto& panel = s_.plot().current().curves;
   panel.insert(panel.end(), c.begin(), c.end());
   draw();
 }
 
 void CommandRunner::ashow() {
   std::vector<Curve> c = curves();
-  PanelState& panel = s_.plot_.current();
+  PanelState& panel = s_.plot().current();
   panel.curves.insert(panel.curves.end(), c.begin(), c.end());
   panel.xrange.reset();
   panel.yrange.reset();
@@ -87,7 +83,7 @@ void CommandRunner::ashow() {
 }
 
 void CommandRunner::axes() {
-  PanelState& panel = s_.plot_.current();
+  PanelState& panel = s_.plot().current();
   if (cmd_.args.empty()) {
     panel.xrange.reset();
     panel.yrange.reset();
@@ -118,25 +114,25 @@ void CommandRunner::split() {
   if (!whole(cols, 8)) fail_arg(1, "the number of columns must be a whole number from 1 to 8");
   if (!whole(select, rows * cols))
     fail_arg(2, "the panel must be a whole number from 1 to " + std::to_string(static_cast<int>(rows * cols)));
-  s_.plot_.split(static_cast<int>(rows), static_cast<int>(cols), static_cast<int>(select));
+  s_.plot().split(static_cast<int>(rows), static_cast<int>(cols), static_cast<int>(select));
 }
 
 void CommandRunner::text() {
   need_args(0, 1);
-  s_.plot_.current().title = cmd_.args.empty() ? std::string() : word(0);
+  s_.plot().current().title = cmd_.args.empty() ? std::string() : word(0);
   draw();
 }
 
 void CommandRunner::hcopy() {
   need_args(1, 1);
-  if (s_.plot_.empty()) fail(cmd_.offset, "nothing to copy: plot something first", cmd_.verb.length());
+  if (s_.plot().empty()) fail(cmd_.offset, "nothing to copy: plot something first", cmd_.verb.length());
   Target target;
   target.kind = Output::File;
   target.path = word(0);
   const fs::path dir = fs::path(target.path).parent_path();
   std::error_code ec;
   if (!dir.empty()) fs::create_directories(dir, ec);
-  const std::string error = gnuplot().render(s_.plot_.figure(s_.runs_), target, s_.out());
+  const std::string error = s_.gnuplot().render(s_.plot().figure(s_.runs()), target, s_.out());
   if (!error.empty()) fail_arg(0, error);
 }
 

@@ -1,8 +1,11 @@
-// The command table: every command's name, usage, one-line summary and
-// handler in one place, so that `help`, completion and the command reference
-// cannot drift apart.
+// Executes one command against a session through the session's public
+// interface; throws UserError on bad input, placed at the argument it is
+// about. One object a command; the handlers are split by family into
+// commands/*.cpp.
 #pragma once
 
+#include <filesystem>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -10,19 +13,8 @@
 
 namespace clyde::interp {
 
-class CommandRunner;
+struct Curve;
 
-struct CommandInfo {
-  std::string_view name;
-  std::string_view usage;
-  std::string_view summary;
-  void (CommandRunner::*handler)();  // null: control flow, run by the session
-};
-
-const std::vector<CommandInfo>& command_table();
-const CommandInfo* find_command(std::string_view lower_name);
-
-// Executes one command against a session; throws UserError on bad input.
 class CommandRunner {
  public:
   CommandRunner(Session& s, const ast::Command& cmd, const SourcePtr& src)
@@ -30,16 +22,26 @@ class CommandRunner {
 
   void execute();
 
+  // commands/system_commands.cpp
   void syst();
+  void import();
+  void list();
+  // commands/setting_commands.cpp
   void par();
   void init();
   void store();
-  void simu();
   void algor();
   void error();
+  // commands/parameter_files.cpp
+  void save();
+  void get();
+  // commands/run_commands.cpp
+  void simu();
+  // commands/result_commands.cpp
   void disp();
   void export_results();
   void freq();
+  // commands/plot_commands.cpp
   void plot();
   void show();
   void ashow();
@@ -47,13 +49,11 @@ class CommandRunner {
   void split();
   void text();
   void hcopy();
-  void list();
-  void help();
-  void save();
-  void get();
-  void import();
+  // commands/macro_commands.cpp
   void let();
   void write();
+  // commands/help_commands.cpp
+  void help();
   void stop();
 
  private:
@@ -78,10 +78,8 @@ class CommandRunner {
   CheckedSystemPtr block(size_t arg, const std::string& spec);
   CheckedSystemPtr imported(size_t arg, const std::string& spec);
   static bool is_csv(const std::string& spec);
-  void load(std::vector<CheckedSystemPtr> systems, bool keep);
   std::vector<int> store_list();
   std::vector<Curve> curves();
-  Gnuplot& gnuplot();
   void draw();
 
   Session& s_;
@@ -89,10 +87,7 @@ class CommandRunner {
   const SourcePtr& src_;
 };
 
-// Where a name is found: the current directory, the directory of the running
-// macro, then each directory of CLYDE_PATH. Tries NAME, NAME.t, and a
-// case-insensitive match of either (names are case-insensitive).
-std::optional<std::filesystem::path> find_on_path(const std::string& name,
-                                                  const std::vector<std::filesystem::path>& dirs);
+// Numbers shown to the user with `digits` significant digits.
+std::string significant(double x, int digits = 10);
 
 }  // namespace clyde::interp

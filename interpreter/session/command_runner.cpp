@@ -1,0 +1,180 @@
+// Argument access for the command handlers: words with macro arguments and
+// $ references substituted, numbers, variable names, and failures placed
+// at the argument they are about.
+#include <algorithm>
+#include <cctype>
+#include <sstream>
+#include "interpreter/session/command_runner.hpp"
+#include "interpreter/ops/const_eval.hpp"
+#include "interpreter/session/command_table.hpp"
+#include "interpreter/text/suggest.hpp"
+#include "lang/parse.hpp"
+
+namespace clyde::interp {
+
+namespace fs = std::filesystem;
+
+std::string significant(double x, int digits) {
+  std::ostringstream s;
+  s.precision(digits);
+  s << x;
+  return s.str();
+}
+
+void CommandRunner::fail(uint32_t offset, const std::string& message, uint32_t length) {
+  UserError e;
+  e.diagnostics.error(src_, offset, message, length);
+  throw e;
+}
+
+void CommandRunner::fail_arg(size_t i, const std::string& message) {
+  const ast::CommandArg& a = cmd_.args[i];
+  fail(a.offset, message, std::max<uint32_t>(1, a.end - a.offset));
+}
+
+void CommandRunner::need_args(size_t min, size_t max) {
+  const CommandInfo* info = find_command(cmd_.verb.key);
+  const std::string usage = info ? " (usage: " + std::string(info->usage) + ")" : "";
+  if (cmd_.args.size() < min) fail(cmd_.end, "missing argument" + usage);
+  if (cmd_.args.size() > max) fail_arg(max, "unexpected argument" + usage);
+}
+
+const Model& CommandRunner::model() {
+  if (!s_.model()) fail(cmd_.offset, "no systems are loaded; load them first with 'syst FILE ...'",
+                       cmd_.verb.length());
+  return *s_.model();
+}
+
+std::string CommandRunner::word(size_t i) {
+  const ast::CommandArg& a = cmd_.args[i];
+  if (a.kind == ast::CommandArg::Kind::Assignment)
+    fail_arg(i, "unexpected assignment here");
+  if (a.kind == ast::CommandArg::Kind::Quoted) return expand(i, a.text);
+  if (const std::string* actual = s_.macro_argument(ast::lower(a.text))) return *actual;
+  return expand(i, a.text);
+}
+
+// $name and ${name} in a word or a quoted string stand for a macro
+// argument's text or a variable's value (`export out/run$i.csv`); $$ is a
+// dollar sign.
+std::string CommandRunner::expand(size_t i, const std::string& text) {
+  std::string out;
+  for (size_t k = 0; k < text.size();) {
+    if (text[k] != '$') {
+      out += text[k++];
+      continue;
+    }
+    if (k + 1 < text.size() && text[k + 1] == '$') {  // $$ is a dollar sign
+      out += '$';
+      k += 2;
+      continue;
+    }
+    size_t b = k + 1, e;
+    const bool braced = b < text.size() && text[b] == '{';
+    if (braced) {
+      e = text.find('}', b);
+      if (e == std::string::npos) fail_arg(i, "'${' without '}' in '" + text + "'");
+      ++b;
+    } else {
+      e = b;
+      while (e < text.size() && (std::isalnum(static_cast<unsigned char>(text[e])) || text[e] == '_')) ++e;
+    }
+    const std::string name = text.substr(b, e - b);
+    if (name.empty()) fail_arg(i, "expected a name after '$' in '" + text + "'");
+    const std::string key = ast::lower(name);
+    std::optional<std::string> value;
+    if (const std::string* actual = s_.macro_argument(key)) value = *actual;
+    if (!value)
+      if (auto v = s_.macro_variable(key)) value = format_number(*v);
+    if (!value) fail_arg(i, "'$" + name + "' names no macro argument or variable");
+    out += *value;
+    k = braced ? e + 1 : e;
+  }
+  return out;
+}
+
+double CommandRunner::value_of(const ast::Expr& e) {
+  Diagnostics diags;
+  NameLookup lookup = [&](const ast::Ref& r, Diagnostics& d) { return s_.name_value(r, src_, d); };
+  auto v = evaluate_constant(e, src_, lookup, diags);
+  if (!v) throw UserError{diags};
+  return *v;
+}
+
+double CommandRunner::number(size_t i) {
+  const ast::CommandArg& a = cmd_.args[i];
+  if (a.kind != ast::CommandArg::Kind::Word) fail_arg(i, "expected a number");
+  Diagnostics diags;
+  auto expr = parse_expression(src_, a.offset, a.end, diags);
+  if (!expr) throw UserError{diags};
+  return value_of(*expr);
+}
+
+int CommandRunner::variable(std::string_view name, std::string_view system, uint32_t offset,
+                            uint32_t length) {
+  const Model& m = model();
+  const std::string key = ast::lower(name);
+  if (!system.empty()) {
+    const int s = m.find_system(ast::lower(system));
+    if (s < 0) {
+      std::vector<std::string> names;
+      for (const auto& sys : m.systems()) names.push_back(sys->name);
+      fail(offset, "no system named '" + std::string(system) + "'" +
+                       did_you_mean(system, names) + "; loaded: " + join(names),
+           length);
+    }
+    const int v = m.find_variable(key, s);
+    if (v < 0) {
+      std::vector<std::string> names;
+      for (const Variable& var : m.systems()[s]->vars) names.push_back(var.name);
+      fail(offset, m.systems()[s]->name + " has no variable '" + std::string(name) + "'" +
+                       did_you_mean(name, names),
+           length);
+    }
+    return v;
+  }
+  const std::vector<int> found = m.resolve_name(key);
+  if (found.empty()) {
+    std::vector<std::string> names;
+    for (const ModelVariable& v : m.variables()) names.push_back(v.name);
+    fail(offset, "no variable named '" + std::string(name) + "'" + did_you_mean(name, names),
+         length);
+  }
+  if (found.size() > 1) {
+    std::vector<std::string> q;
+    for (int v : found) q.push_back(m.qualified_name(v));
+    fail(offset, "'" + std::string(name) + "' is a variable of several systems: " + join(q) +
+                     "; name one of them",
+         length);
+  }
+  return found[0];
+}
+
+int CommandRunner::variable(const ast::Ref& ref, uint32_t) {
+  const uint32_t len = ref.system ? ref.system->offset + ref.system->length() + 1 - ref.name.offset
+                                  : ref.name.length();
+  return variable(ref.name.text, ref.system ? ref.system->text : std::string(), ref.name.offset, len);
+}
+
+int CommandRunner::variable(size_t i) {
+  const ast::CommandArg& a = cmd_.args[i];
+  const std::string w = word(i);
+  std::string name = w, system;
+  const auto open = w.find('[');
+  if (open != std::string::npos && w.back() == ']') {
+    name = w.substr(0, open);
+    system = w.substr(open + 1, w.size() - open - 2);
+  }
+  if (!ast::is_identifier(name) || (open != std::string::npos && !ast::is_identifier(system)))
+    fail_arg(i, "expected a variable name (x or x[system]), not '" + w + "'");
+  return variable(name, system, a.offset, std::max<uint32_t>(1, a.end - a.offset));
+}
+
+void CommandRunner::execute() {
+  const CommandInfo* info = find_command(cmd_.verb.key);
+  if (!info->handler)
+    fail(cmd_.offset, "'" + cmd_.verb.text + "' works in macros and command files", cmd_.verb.length());
+  (this->*(info->handler))();
+}
+
+}  // namespace clyde::interp

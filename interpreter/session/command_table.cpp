@@ -1,0 +1,75 @@
+#include "interpreter/session/command_table.hpp"
+
+#include "interpreter/session/command_runner.hpp"
+
+namespace clyde::interp {
+
+const std::vector<CommandInfo>& command_table() {
+  static const std::vector<CommandInfo> table = {
+      {"syst", "syst FILE ...", "load the systems of the named files together (replacing those loaded)",
+       &CommandRunner::syst},
+      {"par", "par [NAME[: VALUE] ...]", "set or show parameters", &CommandRunner::par},
+      {"init", "init [NAME[: VALUE] ...]", "set or show initial values of states",
+       &CommandRunner::init},
+      {"store", "store [VAR ...]", "choose the variables recorded during simu", &CommandRunner::store},
+      {"simu", "simu [T0 T1 [DT] | cont T2 [DT]]",
+       "simulate from T0 to T1 storing every DT; alone, repeat; cont, go on from the last state",
+       &CommandRunner::simu},
+      {"algor", "algor [METHOD [H]]",
+       "choose the integration method: dopri45 rkf45 adams bdf (variable step, H = largest step) "
+       "or rk4 euler (fixed step H)",
+       &CommandRunner::algor},
+      {"error", "error [REL [ABS]]", "set or show the error tolerances of variable-step methods",
+       &CommandRunner::error},
+      {"disp", "disp [VAR ... | solver | events | runs]",
+       "show current values, the last run's solver statistics or events, or the kept runs",
+       &CommandRunner::disp},
+      {"plot", "plot VAR ... | plot Y(X)", "plot stored variables of the last run against time (or Y against X) in the current panel",
+       &CommandRunner::plot},
+      {"show", "show VAR ...", "add stored variables of the last run to the current panel, keeping its axes",
+       &CommandRunner::show},
+      {"ashow", "ashow VAR ...", "add stored variables to the current panel, scaling its axes anew",
+       &CommandRunner::ashow},
+      {"axes", "axes [h X0 X1] [v Y0 Y1]", "fix the current panel's axes (alone: automatic again)",
+       &CommandRunner::axes},
+      {"split", "split ROWS COLS [PANEL]", "lay out panels on a grid and select one (row by row)",
+       &CommandRunner::split},
+      {"text", "text ['TITLE']", "title the current panel", &CommandRunner::text},
+      {"hcopy", "hcopy FILE", "write the plot to FILE (.svg, .png or .pdf)", &CommandRunner::hcopy},
+      {"export", "export FILE [VAR ...]",
+       "write the last run's stored variables to FILE (.csv, or SIMNON's .d layout)",
+       &CommandRunner::export_results},
+      {"freq", "freq VAR [T0 [T1]]",
+       "the dominant oscillation frequency of a stored variable (from T0 to T1), by mean "
+       "crossings and by spectral peak",
+       &CommandRunner::freq},
+      {"list", "list [sorted | FILE]", "show the sorted statements of the model, or a system file",
+       &CommandRunner::list},
+      {"save", "save FILE", "write the parameters and initial values to FILE (.par added) as PAR and INIT commands",
+       &CommandRunner::save},
+      {"get", "get FILE", "read parameters and initial values written by save", &CommandRunner::get},
+      {"import", "import FILE.csv", "add measured data as a system whose outputs are its columns, interpolated in time",
+       &CommandRunner::import},
+      {"let", "let NAME = EXPRESSION", "set a macro variable (used in numbers as NAME, in words as $NAME)",
+       &CommandRunner::let},
+      {"write", "write ITEM ...", "print text, numbers and the values of variables",
+       &CommandRunner::write},
+      {"for", "for NAME = FIRST to LAST [step STEP] ... next [NAME]",
+       "repeat the commands up to NEXT (in macros and command files)", nullptr},
+      {"next", "next [NAME]", "end a FOR loop", nullptr},
+      {"if", "if CONDITION goto LABEL", "jump when the condition holds (non-zero)", nullptr},
+      {"goto", "goto LABEL", "jump to LABEL (in macros and command files)", nullptr},
+      {"label", "label NAME", "a place GOTO can jump to", nullptr},
+      {"help", "help [COMMAND]", "describe the commands", &CommandRunner::help},
+      {"stop", "stop", "leave Clyde", &CommandRunner::stop},
+  };
+  return table;
+}
+
+const CommandInfo* find_command(std::string_view lower_name) {
+  for (const CommandInfo& c : command_table())
+    if (c.name == lower_name) return &c;
+  return nullptr;
+}
+
+}  // namespace clyde::interp

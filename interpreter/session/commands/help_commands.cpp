@@ -1,0 +1,40 @@
+// HELP (the command reference, compiled in from docs/commands.md) and STOP.
+#include "interpreter/session/command_runner.hpp"
+#include "interpreter/session/command_table.hpp"
+#include "interpreter/session/help_text.hpp"
+#include "interpreter/text/suggest.hpp"
+
+namespace clyde::interp {
+
+namespace fs = std::filesystem;
+
+void CommandRunner::help() {
+  need_args(0, 1);
+  if (cmd_.args.empty()) {
+    for (const CommandInfo& c : command_table())
+      s_.out() << "  " << c.usage << std::string(c.usage.size() < 34 ? 34 - c.usage.size() : 1, ' ')
+               << c.summary << '\n';
+    s_.out() << "  macro NAME [ARG ...] ... end     define a macro; run it by typing its name\n";
+    return;
+  }
+  const std::string name = ast::lower(word(0));
+  if (const CommandInfo* c = find_command(name); c || name == "macro") {
+    // The command reference's own section, as docs/commands.md shows it.
+    const std::string section = help_section(name);
+    if (!section.empty())
+      s_.out() << section;
+    else
+      s_.out() << c->usage << "\n  " << c->summary << '\n';
+    return;
+  }
+  std::vector<std::string> names;
+  for (const CommandInfo& c : command_table()) names.emplace_back(c.name);
+  fail_arg(0, "no command '" + name + "'" + did_you_mean(name, names));
+}
+
+void CommandRunner::stop() {
+  need_args(0, 0);
+  s_.request_stop();
+}
+
+}  // namespace clyde::interp
