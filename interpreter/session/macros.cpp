@@ -15,8 +15,16 @@ namespace clyde::interp {
 namespace fs = std::filesystem;
 
 namespace {
+
 constexpr size_t kMaxMacroDepth = 64;
+
+// " a b: 2" of `MACRO two a b: 2`, as written.
+std::string header_formals(const Source& src, const ast::Command& header) {
+  if (header.args.size() < 2) return "";
+  return " " + src.text().substr(header.args[1].offset, header.end - header.args[1].offset);
 }
+
+}  // namespace
 
 bool Session::run_line(const std::string& text, const std::string& origin, int line) {
   return run_commands(std::make_shared<const Source>(origin, text, line), false);
@@ -161,12 +169,21 @@ void Session::execute(const CommandRef& ref) {
     m.directory = frames_.empty() ? fs::path(".") : frames_.back().directory;
     for (size_t i = 0; i < cmd.args.size(); ++i) {
       const ast::CommandArg& a = cmd.args[i];
-      if (a.kind != ast::CommandArg::Kind::Word)
-        fail(a.offset, "expected a name", std::max<uint32_t>(1, a.end - a.offset));
-      if (i == 0)
+      // A formal with a default: `name: text` (the text of the value as written).
+      const bool with_default = i > 0 && a.kind == ast::CommandArg::Kind::Assignment && a.target &&
+                                !a.target->system && a.value;
+      if (a.kind != ast::CommandArg::Kind::Word && !with_default)
+        fail(a.offset, i == 0 ? "expected the macro's name" : "expected a name, or name: default",
+             std::max<uint32_t>(1, a.end - a.offset));
+      if (i == 0) {
         m.name = a.text;
-      else
+      } else if (with_default) {
+        m.formals.push_back(a.target->name.key);
+        m.defaults.push_back(std::string(src->text().substr(a.value->offset, a.value->end - a.value->offset)));
+      } else {
         m.formals.push_back(ast::lower(a.text));
+        m.defaults.emplace_back();
+      }
     }
     if (find_command(ast::lower(m.name)))
       fail(cmd.args[0].offset, "'" + m.name + "' is a command and cannot name a macro",
@@ -215,6 +232,17 @@ void Session::call_macro(const Macro& macro, const CommandRef& call) {
             it != frames_.back().arguments.end())
           text = it->second;
       frame.arguments[macro.formals[i]] = text;
+    } else if (macro.defaults[i]) {
+      frame.arguments[macro.formals[i]] = *macro.defaults[i];
+    } else {
+      const ast::Command& h = macro.header.command();
+      UserError e;
+      e.diagnostics.error(call.file->source, is_header ? cmd.args[i + 1].offset : cmd.end,
+                          "missing argument '" + h.args[i + 1].text + "' of the macro " + macro.name +
+                              " (" + place(*macro.header.file->source, h.offset) + ": MACRO " +
+                              macro.name + header_formals(*macro.header.file->source, h) + ")",
+                          is_header ? static_cast<uint32_t>(h.args[i + 1].text.size()) : 1);
+      throw e;
     }
   }
   if (frames_.size() >= kMaxMacroDepth) {

@@ -158,9 +158,14 @@ std::vector<fs::path> Session::search_path() const {
 
 std::optional<double> Session::name_value(const ast::Ref& r, const SourcePtr& src,
                                           Diagnostics& diags) {
+  return name_value_at(frames_.size(), r, src, diags);
+}
+
+std::optional<double> Session::name_value_at(size_t level, const ast::Ref& r, const SourcePtr& src,
+                                             Diagnostics& diags) {
   if (!r.system) {
-    if (!frames_.empty()) {
-      const auto& args = frames_.back().arguments;
+    if (level > 0) {
+      const auto& args = frames_[level - 1].arguments;
       if (auto it = args.find(r.name.key); it != args.end()) {
         // A macro argument stands for the text it was given.
         auto arg = std::make_shared<const Source>("<argument " + r.name.text + ">", it->second);
@@ -170,7 +175,7 @@ std::optional<double> Session::name_value(const ast::Ref& r, const SourcePtr& sr
         if (expr)
           v = evaluate_constant(*expr, arg,
                                 [&](const ast::Ref& inner_ref, Diagnostics& d) {
-                                  return name_value(inner_ref, arg, d);
+                                  return name_value_at(level - 1, inner_ref, arg, d);
                                 },
                                 inner);
         if (v) return v;

@@ -49,6 +49,9 @@ struct CommandRef {
 struct Macro {
   std::string name;
   std::vector<std::string> formals;  // lower-case keys
+  // Per formal: the text it stands for when the call leaves it out
+  // (`MACRO arm mass3: 0.5`), or none (the call must give it).
+  std::vector<std::optional<std::string>> defaults;
   std::vector<CommandRef> body;
   CommandRef header;                 // the MACRO command
   std::filesystem::path directory;   // where it was defined
@@ -164,6 +167,12 @@ class Session {
   void call_macro(const Macro& macro, const CommandRef& call);
   const Macro* find_macro(const std::string& key, const CommandRef& call);
   bool load_command_file(const std::filesystem::path& path, bool keep_going);
+  // name_value seen from macro level `level` (frames_[level - 1] is the
+  // running macro; 0: outside every macro). A macro argument's text is
+  // evaluated one level down, where the caller wrote it, so `inner a`
+  // called with its own formal's name means the caller's `a`.
+  std::optional<double> name_value_at(size_t level, const ast::Ref& ref, const SourcePtr& src,
+                                      Diagnostics& diags);
   void report(const Diagnostics& diags);
 
   std::ostream& out_;

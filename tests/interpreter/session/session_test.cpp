@@ -45,6 +45,31 @@ TEST_F(SessionCommands, MacrosTakeArgumentsAndPassThemOn) {
   EXPECT_NE(err().find("the macro inner takes 2 arguments"), std::string::npos) << err();
 }
 
+TEST_F(SessionCommands, AMacroArgumentIsEvaluatedWhereTheCallWasWritten) {
+  // `inner a` used to recurse without end (a segmentation fault): the
+  // argument `a` is the caller's a, not the formal itself.
+  write("inner.t", "MACRO inner a\nlet y = a + 1\nEND\n");
+  write("outer.t", "MACRO outer a\ninner a*10\nEND\n");
+  ASSERT_TRUE(run("let a = 5\ninner a\nwrite y\ninner a+1\nwrite y\nouter 2\nwrite y")) << err();
+  EXPECT_EQ(out(), "6\n7\n21\n");
+  EXPECT_FALSE(run("let b = 1\ninner q"));
+  EXPECT_NE(err().find("the macro argument 'a' = 'q' is not a number"), std::string::npos) << err();
+}
+
+TEST_F(SessionCommands, AMissingMacroArgumentIsAnErrorUnlessItHasADefault) {
+  write("two.t", "MACRO two a b\nwrite a b\nEND\n");
+  EXPECT_FALSE(run("two 1"));
+  EXPECT_NE(err().find("cmd:1:6: error: missing argument 'b' of the macro two (two.t:1: MACRO two a b)"),
+            std::string::npos)
+      << err();
+  EXPECT_EQ(out(), "");
+  write("dflt.t", "MACRO dflt a b: 2*3\nwrite a b\nEND\n");
+  ASSERT_TRUE(run("dflt 1\ndflt 1 5")) << err();
+  EXPECT_EQ(out(), "1 6\n1 5\n");
+  EXPECT_FALSE(run("macro bad a[sys]: 1"));
+  EXPECT_NE(err().find("expected a name, or name: default"), std::string::npos) << err();
+}
+
 TEST_F(SessionCommands, AMacroTypedAtThePromptRunsLikeAFile) {
   write("decay.t", kDecay);
   ASSERT_TRUE(run("macro twice\nsimu 0 1 1\nsimu\nend\nsyst decay\ntwice")) << err();
