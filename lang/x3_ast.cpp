@@ -59,7 +59,11 @@ Converter::Built Converter::number(const raw::Number& n) const {
   const auto length = static_cast<uint32_t>(n.end - n.begin);
   if (ec == std::errc::result_out_of_range) {
     if (overflows(n.begin, n.end)) throw SyntaxError{n.begin, "number out of range", length};
-    value = 0;
+    // Not silently zero: a value typed as 1e-400 was meant to be something.
+    throw SyntaxError{n.begin,
+                      "number too small to represent (below 2.2e-308, the smallest normal "
+                      "double); write 0 for zero",
+                      length};
   } else if (ec != std::errc() || ptr != n.end) {
     throw SyntaxError{
         n.begin, concat("malformed number '", show({Token::Number, n.begin, n.end}), "'"), length};

@@ -74,10 +74,13 @@ class CommandRunner {
 
   void set_values(bool parameters);
   void show_value(int var);
-  std::filesystem::path find_system_file(const std::string& name, uint32_t offset);
+  // A file on the search path, or a failure naming what was looked for
+  // (`kind`: "system file", "data file", "file").
+  std::filesystem::path find_file(const std::string& name, std::string_view kind, uint32_t offset);
   CheckedSystemPtr block(size_t arg, const std::string& spec);
   CheckedSystemPtr imported(size_t arg, const std::string& spec);
   static bool is_csv(const std::string& spec);
+  void add_made(std::vector<CheckedSystemPtr>& systems, CheckedSystemPtr made, size_t i);
   std::vector<int> store_list();
   std::vector<Curve> curves();
   void draw();

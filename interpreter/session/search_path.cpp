@@ -6,9 +6,27 @@ namespace clyde::interp {
 
 namespace fs = std::filesystem;
 
+std::vector<std::string> candidate_names(const std::string& name) {
+  if (fs::path(name).has_extension()) return {name};
+  return {name, name + ".t"};
+}
+
+std::optional<fs::path> find_directory_named(const std::string& name,
+                                             const std::vector<fs::path>& dirs) {
+  std::error_code ec;
+  if (name.find('/') != std::string::npos) {
+    if (fs::is_directory(name, ec)) return fs::path(name);
+    return std::nullopt;
+  }
+  for (const fs::path& dir : dirs)
+    for (const std::string& n : candidate_names(name))
+      if (fs::is_directory(dir / n, ec)) return dir == "." ? fs::path(n) : dir / n;
+  return std::nullopt;
+}
+
 std::optional<fs::path> find_on_path(const std::string& name, const std::vector<fs::path>& dirs) {
   std::error_code ec;
-  const std::vector<std::string> names = {name, name + ".t"};
+  const std::vector<std::string> names = candidate_names(name);
   if (name.find('/') != std::string::npos) {
     for (const std::string& n : names)
       if (fs::is_regular_file(n, ec)) return fs::path(n);

@@ -84,15 +84,18 @@ TEST(Numbers, Formats) {
   EXPECT_EQ(expr("007"), "7");
   EXPECT_EQ(expr("9.801"), "9.801");
   EXPECT_EQ(expr("1e308"), "1e+308");
-  // Too small to represent is zero, not an error.
-  EXPECT_EQ(expr("1e-999"), "0");
   EXPECT_EQ(expr("0e999"), "0");
+  EXPECT_EQ(expr("2.3e-308"), "2.3e-308");
 }
 
 TEST(Numbers, Errors) {
   EXPECT_EQ(expr("1e999"), "t.t:1:1: error: number out of range\n  1e999\n  ^~~~~\n");
   EXPECT_EQ(expr("x + 123456789e400"),
             "t.t:1:5: error: number out of range\n  x + 123456789e400\n      ^~~~~~~~~~~~~\n");
+  // Too small to represent is an error, not a silent zero.
+  EXPECT_EQ(expr("1e-400"),
+            "t.t:1:1: error: number too small to represent (below 2.2e-308, the smallest normal "
+            "double); write 0 for zero\n  1e-400\n  ^~~~~~\n");
   EXPECT_EQ(expr("2x"), "t.t:1:1: error: malformed number '2x'\n  2x\n  ^~\n");
   EXPECT_EQ(expr("1.5.3"), "t.t:1:1: error: malformed number '1.5.3'\n  1.5.3\n  ^~~~~\n");
   EXPECT_EQ(expr("1e"), "t.t:1:1: error: malformed number '1e'\n  1e\n  ^~\n");

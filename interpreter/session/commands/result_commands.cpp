@@ -114,6 +114,8 @@ void CommandRunner::freq() {
     fail_arg(0, "'" + model().display_name(v) + "' was not stored in the last run");
   const double from = cmd_.args.size() > 1 ? number(1) : r->t_start;
   const double to = cmd_.args.size() > 2 ? number(2) : r->t_reached;
+  if (cmd_.args.size() > 2 && !(to > from))
+    fail_arg(2, "T1 must be after T0 (" + format_number(from) + ")");
   std::vector<double> t, y;
   for (size_t i = 0; i < r->rows(); ++i)
     if (r->time[i] >= from && r->time[i] <= to) {

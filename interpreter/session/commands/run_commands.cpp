@@ -1,6 +1,7 @@
 // SIMU: a run over an interval, a repeat, or a continuation.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include "interpreter/session/command_runner.hpp"
 #include "interpreter/session/progress_bar.hpp"
 
@@ -8,9 +9,37 @@ namespace clyde::interp {
 
 namespace fs = std::filesystem;
 
+constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
+
+namespace {
+
+// Whether [t0, t1] is long enough for a solver to step through: more than a
+// few thousand units in the last place of its end points (shorter, the
+// solver's first step cannot be represented).
+bool integrable(double t0, double t1) {
+  const double scale = std::max({std::fabs(t0), std::fabs(t1), 1e-300 / kEpsilon});
+  return t1 - t0 > 4096 * kEpsilon * scale;
+}
+
+}  // namespace
+
 void CommandRunner::simu() {
   model();
   RunRequest req;
+  // A typed store interval: positive and finite (left out, it is a
+  // thousandth of the interval).
+  auto store_interval = [&](size_t i) {
+    const double dt = number(i);
+    if (!(dt > 0) || !std::isfinite(dt))
+      fail_arg(i, "the store interval must be positive (leave it out for a thousandth of the "
+                  "interval), not " + format_number(dt));
+    return dt;
+  };
+  auto finite_time = [&](size_t i) {
+    const double t = number(i);
+    if (!std::isfinite(t)) fail_arg(i, "times must be finite, not " + format_number(t));
+    return t;
+  };
   if (cmd_.args.empty()) {
     if (!s_.last_request())
       fail(cmd_.offset, "no simulation to repeat; give the interval: simu T0 T1 [DT]",
@@ -22,20 +51,23 @@ void CommandRunner::simu() {
       fail_arg(0, "nothing to continue; run 'simu T0 T1' first");
     req.resume = true;
     req.t0 = s_.run_state().t;
-    req.t1 = number(1);
-    req.dt = cmd_.args.size() > 2 ? number(2) : (s_.last_request() ? s_.last_request()->dt : 0);
+    req.t1 = finite_time(1);
+    req.dt = cmd_.args.size() > 2 ? store_interval(2) : (s_.last_request() ? s_.last_request()->dt : 0);
     if (!(req.t1 > req.t0))
       fail_arg(1, "cont goes on to a later time than the last state's " + format_number(req.t0));
+    if (!integrable(req.t0, req.t1))
+      fail_arg(1, "the interval from " + format_number(req.t0) + " to " + format_number(req.t1) +
+                      " is too short to integrate");
   } else {
     need_args(2, 3);
-    req.t0 = number(0);
-    req.t1 = number(1);
-    if (cmd_.args.size() > 2) req.dt = number(2);
+    req.t0 = finite_time(0);
+    req.t1 = finite_time(1);
+    if (cmd_.args.size() > 2) req.dt = store_interval(2);
     if (!(req.t1 > req.t0)) fail_arg(1, "the final time must be after the start time");
+    if (!integrable(req.t0, req.t1))
+      fail_arg(1, "the interval from " + format_number(req.t0) + " to " + format_number(req.t1) +
+                      " is too short to integrate");
   }
-  if (!std::isfinite(req.t0) || !std::isfinite(req.t1)) fail(cmd_.offset, "times must be finite");
-  if (req.dt < 0 || !std::isfinite(req.dt))
-    fail_arg(std::min<size_t>(cmd_.args.size() - 1, req.resume ? 2 : 2), "the store interval must be positive");
   if (req.dt > 0 && (req.t1 - req.t0) / req.dt > 5e7)
     fail(cmd_.offset, "more than 50 million store points; choose a larger store interval",
          cmd_.verb.length());

@@ -153,8 +153,16 @@ void CommandRunner::error() {
   need_args(1, 2);
   const double rel = number(0);
   const double abs = cmd_.args.size() > 1 ? number(1) : rel;
-  if (!(rel > 0) || !std::isfinite(rel)) fail_arg(0, "the tolerance must be positive");
-  if (!(abs > 0) || !std::isfinite(abs)) fail_arg(1, "the tolerance must be positive");
+  // Below a few units of double precision no solver can meet a relative
+  // tolerance (SUNDIALS refuses it only when the run starts).
+  constexpr double kFinestRelative = 1e-15;
+  if (!(rel > 0) || !std::isfinite(rel))
+    fail_arg(0, "the tolerance must be positive, not " + format_number(rel));
+  if (rel < kFinestRelative)
+    fail_arg(0, "a relative tolerance below " + format_number(kFinestRelative) +
+                    " cannot be met in double precision (given " + format_number(rel) + ")");
+  if (!(abs > 0) || !std::isfinite(abs))
+    fail_arg(cmd_.args.size() > 1 ? 1 : 0, "the tolerance must be positive, not " + format_number(abs));
   SolverSettings st = s_.settings();
   st.rtol = rel;
   st.atol = abs;

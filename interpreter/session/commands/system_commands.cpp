@@ -10,14 +10,18 @@ namespace clyde::interp {
 
 namespace fs = std::filesystem;
 
-fs::path CommandRunner::find_system_file(const std::string& name, uint32_t offset) {
+fs::path CommandRunner::find_file(const std::string& name, std::string_view kind, uint32_t offset) {
   const std::vector<fs::path> dirs = s_.search_path();
   if (auto found = find_on_path(name, dirs)) return *found;
+  const auto length = static_cast<uint32_t>(name.size());
+  if (auto dir = find_directory_named(name, dirs))
+    fail(offset, "'" + dir->string() + "' is a directory, not a " + std::string(kind), length);
   std::vector<std::string> shown;
   for (const auto& d : dirs) shown.push_back(d.string());
-  fail(offset, "cannot find a system file '" + name + "' (looked for " + name + " and " + name +
-                   ".t in " + join(shown) + ")",
-       static_cast<uint32_t>(name.size()));
+  const std::vector<std::string> names = candidate_names(name);
+  fail(offset, "cannot find " + std::string(kind == "data file" ? "the " : "a ") + std::string(kind) +
+                   " '" + name + "' (looked for " + join(names, " and ") + " in " + join(shown) + ")",
+       length);
 }
 
 // `[NAME=]BLOCK[(ARG,...)]`: a native block, named NAME (default: BLOCK),
@@ -63,7 +67,7 @@ CheckedSystemPtr CommandRunner::imported(size_t i, const std::string& spec) {
     name = spec.substr(0, eq);
     file = spec.substr(eq + 1);
   }
-  const fs::path path = find_system_file(file, cmd_.args[i].offset);
+  const fs::path path = find_file(file, "data file", cmd_.args[i].offset);
   if (name.empty()) name = path.stem().string();
   // The interpreter finds blocks only through the registry: `import` is one.
   const BlockType* importer = find_block_type("import");
@@ -72,6 +76,16 @@ CheckedSystemPtr CommandRunner::imported(size_t i, const std::string& spec) {
   std::unique_ptr<Block> b = importer->make({path.string()}, error);
   if (!b) fail_arg(i, "cannot import '" + path.string() + "':\n" + error);
   return block_system(std::move(b), name, "import " + path.filename().string());
+}
+
+// A block or data system made by argument i joins `systems` under a name
+// none of them has (the model would refuse it at a place with no text).
+void CommandRunner::add_made(std::vector<CheckedSystemPtr>& systems, CheckedSystemPtr made, size_t i) {
+  for (const CheckedSystemPtr& s : systems)
+    if (s->key == made->key)
+      fail_arg(i, "another system is named '" + made->name + "'; give this one its own name: NAME=" +
+                      word(i));
+  systems.push_back(std::move(made));
 }
 
 bool CommandRunner::is_csv(const std::string& spec) {
@@ -84,7 +98,7 @@ void CommandRunner::import() {
   const std::string spec = word(0);
   if (!is_csv(spec)) fail_arg(0, "import reads a .csv file (a header row of names, time first)");
   std::vector<CheckedSystemPtr> systems = s_.systems();
-  systems.push_back(imported(0, spec));
+  add_made(systems, imported(0, spec), 0);
   s_.load(std::move(systems), true);
 }
 
@@ -95,20 +109,20 @@ void CommandRunner::syst() {
   for (size_t i = 0; i < cmd_.args.size(); ++i) {
     const std::string name = word(i);
     if (is_csv(name)) {
-      systems.push_back(imported(i, name));
+      add_made(systems, imported(i, name), i);
       continue;
     }
     const bool block_spec = name.find('=') != std::string::npos || name.find('(') != std::string::npos;
     const bool on_path = find_on_path(name, s_.search_path()).has_value();
     if (block_spec || (!on_path && find_block_type(ast::lower(name)))) {
-      systems.push_back(block(i, name));
+      add_made(systems, block(i, name), i);
       continue;
     }
     if (!on_path)
       if (auto near = nearest_name(name, block_type_names()))
         fail_arg(i, "no system file '" + name + "' on the search path, and no block of that name "
                     "(did you mean the block '" + *near + "'?)");
-    const fs::path path = find_system_file(name, cmd_.args[i].offset);
+    const fs::path path = find_file(name, "system file", cmd_.args[i].offset);
     std::string why;
     SourcePtr src = read_source_file(path.string(), why);
     if (!src) fail_arg(i, why);
@@ -130,10 +144,13 @@ void CommandRunner::list() {
     return;
   }
   const std::string name = word(0);
-  const fs::path path = find_system_file(name, cmd_.args[0].offset);
+  const fs::path path = find_file(name, "file", cmd_.args[0].offset);
   std::string why;
   SourcePtr src = read_source_file(path.string(), why);
   if (!src) fail_arg(0, why);
+  // A terminal shown raw bytes may be left in a strange state.
+  if (src->text().find('\0') != std::string::npos)
+    fail_arg(0, "'" + path.string() + "' is not a text file");
   s_.out() << src->text();
   if (!src->text().empty() && src->text().back() != '\n') s_.out() << '\n';
 }

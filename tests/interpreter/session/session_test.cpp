@@ -70,6 +70,58 @@ TEST_F(SessionCommands, AMissingMacroArgumentIsAnErrorUnlessItHasADefault) {
   EXPECT_NE(err().find("expected a name, or name: default"), std::string::npos) << err();
 }
 
+TEST_F(SessionCommands, TypedValuesAreCheckedWhereTheyAreTyped) {
+  write("decay.t", kDecay);
+  ASSERT_TRUE(run("syst decay")) << err();
+  const std::pair<const char*, const char*> cases[] = {
+      {"simu 0 1 0", "cmd:1:10: error: the store interval must be positive (leave it out for a "
+                     "thousandth of the interval), not 0"},
+      {"simu 0 1 -0.1", "the store interval must be positive"},
+      {"simu 0 1e-320", "cmd:1:8: error: the interval from 0 to 1e-320 is too short to integrate"},
+      {"simu 1e300 1e300*(1+1e-15)", "is too short to integrate"},
+      {"error 1e-30", "cmd:1:7: error: a relative tolerance below 1e-15 cannot be met in double "
+                      "precision (given 1e-30)"},
+      {"error 1e-6 0", "cmd:1:12: error: the tolerance must be positive, not 0"},
+      {"par k: 1e-400", "cmd:1:8: error: number too small to represent"},
+  };
+  for (const auto& [command, message] : cases) {
+    EXPECT_FALSE(run(command)) << command;
+    EXPECT_NE(err().find(message), std::string::npos) << command << ": " << err();
+  }
+  ASSERT_TRUE(run("simu 0 1 0.5\nsimu 0 1e-9")) << err();
+  EXPECT_FALSE(run("simu cont 2 0"));
+  EXPECT_NE(err().find("cmd:1:13: error: the store interval must be positive"), std::string::npos) << err();
+  ASSERT_TRUE(run("simu 0 4 0.01"));
+  EXPECT_FALSE(run("freq x 3 1"));
+  EXPECT_NE(err().find("cmd:1:10: error: T1 must be after T0 (3)"), std::string::npos) << err();
+}
+
+TEST_F(SessionCommands, FilesThatCannotBeReadSayWhatWasLookedFor) {
+  blocks::register_all();
+  write("decay.t", kDecay);
+  write("meas.csv", "t,u\n0,1\n1,2\n");
+  write("bin.t", std::string("\x7f" "ELF\0\0\x01", 7));
+  std::filesystem::create_directory("dir.t");
+  const std::pair<const char*, const char*> cases[] = {
+      {"import nosuch.csv", "cmd:1:8: error: cannot find the data file 'nosuch.csv' (looked for nosuch.csv in .)"},
+      {"list nosuch.t", "cmd:1:6: error: cannot find a file 'nosuch.t' (looked for nosuch.t in .)"},
+      {"syst nosuch", "cmd:1:6: error: cannot find a system file 'nosuch' (looked for nosuch and nosuch.t in .)"},
+      {"syst dir", "cmd:1:6: error: 'dir.t' is a directory, not a system file"},
+      {"list dir.t", "cmd:1:6: error: 'dir.t' is a directory, not a file"},
+      {"list bin.t", "cmd:1:6: error: 'bin.t' is not a text file"},
+      {"syst decay meas.csv meas.csv", "cmd:1:21: error: another system is named 'meas'; give this one "
+                                       "its own name: NAME=meas.csv\n  syst decay meas.csv meas.csv\n"},
+  };
+  for (const auto& [command, message] : cases) {
+    EXPECT_FALSE(run(command)) << command;
+    EXPECT_NE(err().find(message), std::string::npos) << command << ": " << err();
+    EXPECT_EQ(out(), "") << command;
+  }
+  ASSERT_TRUE(run("syst decay meas.csv\nimport other=meas.csv")) << err();
+  EXPECT_FALSE(run("import meas.csv"));
+  EXPECT_NE(err().find("cmd:1:8: error: another system is named 'meas'"), std::string::npos) << err();
+}
+
 TEST_F(SessionCommands, AMacroTypedAtThePromptRunsLikeAFile) {
   write("decay.t", kDecay);
   ASSERT_TRUE(run("macro twice\nsimu 0 1 1\nsimu\nend\nsyst decay\ntwice")) << err();
