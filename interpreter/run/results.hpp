@@ -36,6 +36,8 @@ struct Results {
   // Set when the run stopped early: the message and notes pointing at the
   // statements that went bad.
   std::optional<Diagnostic> failure;
+  // The failure is an interruption (Ctrl-C), not something that went wrong.
+  bool interrupted = false;
 
   size_t rows() const { return time.size(); }
   size_t columns() const { return names.size(); }

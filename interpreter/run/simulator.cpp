@@ -261,6 +261,7 @@ class Run {
     while (t_ < t_end_) {
       if (interrupt_ && interrupt_->load()) {
         fail("interrupted at t = " + number(t_), {});
+        r_.interrupted = true;
         return;
       }
       const double tout = output_time(k);
@@ -326,6 +327,7 @@ class Run {
       notes = bad_value_notes(problem_.bad_slots);
     }
     fail(msg, notes);
+    r_.interrupted = interrupt_ && interrupt_->load();
     // Keep the point the solver reached, so the data ends where it stopped.
     if (!r_.time.empty() && t_ > r_.time.back()) record();
   }

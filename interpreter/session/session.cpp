@@ -98,8 +98,9 @@ std::optional<double> Session::current_value(int var) const {
 
 // ---- runs ------------------------------------------------------------------
 
-const StoredRun& Session::simulate(const RunRequest& request, const std::vector<int>& store,
-                                   const std::function<void(double)>& progress) {
+std::shared_ptr<const Results> Session::simulate(const RunRequest& request,
+                                                const std::vector<int>& store,
+                                                const std::function<void(double)>& progress) {
   const Model& m = *model_;
   Simulator sim(m, settings_);
   if (progress) sim.progress = progress;
@@ -110,6 +111,8 @@ const StoredRun& Session::simulate(const RunRequest& request, const std::vector<
     ~Done() { flag = false; }
   } done{simulating_};
   Results r = sim.run(run_state_, parameters_, initial_values_, request, store, &interrupt_);
+  if (r.failure && !r.interrupted && r.rows() <= 1 && r.stats.steps == 0)
+    return std::make_shared<const Results>(std::move(r));  // refused: not a run to keep
   if (!request.resume) last_run_ = request;
   r.number = ++run_count_;
   for (const auto* set : {&parameters_, &initial_values_})
@@ -119,7 +122,7 @@ const StoredRun& Session::simulate(const RunRequest& request, const std::vector<
   std::sort(r.changed.begin(), r.changed.end());
   runs_.push_back({r.number, std::make_shared<const Results>(std::move(r))});
   if (runs_.size() > kKeptRuns) runs_.pop_front();
-  return runs_.back();
+  return runs_.back().results;
 }
 
 // ---- macros ----------------------------------------------------------------

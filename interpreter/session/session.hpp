@@ -131,10 +131,13 @@ class Session {
   // The last run that did not continue another (what `simu` alone repeats).
   const std::optional<RunRequest>& last_request() const { return last_run_; }
   // Runs the model (there must be one) from the settings, recording
-  // `store`; keeps the run (also a failed one: its Results::failure says
-  // why) and returns it. `progress` is called with the time reached.
-  const StoredRun& simulate(const RunRequest& request, const std::vector<int>& store,
-                            const std::function<void(double)>& progress = {});
+  // `store`, and returns the results. The run is kept (and becomes the
+  // latest) when it made at least one step, also when it then failed (its
+  // Results::failure says why); a run refused before its first step is not
+  // kept, so the last good run stays the latest. `progress` is called with
+  // the time reached.
+  std::shared_ptr<const Results> simulate(const RunRequest& request, const std::vector<int>& store,
+                                          const std::function<void(double)>& progress = {});
   const Results* results() const { return runs_.empty() ? nullptr : runs_.back().results.get(); }
   const std::deque<StoredRun>& runs() const { return runs_; }
 

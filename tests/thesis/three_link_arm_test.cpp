@@ -179,7 +179,7 @@ TEST_F(ThreeLinkArm, AMasslessElbowMakesMSingularAndTheRunSaysWhere) {
                        "M23 = 0, M32 = 0, DETM = 0)"),
             std::string::npos)
       << err();
-  EXPECT_EQ(results().rows(), 1u);
+  EXPECT_EQ(session().results(), nullptr);  // refused at the start: no run kept
 }
 
 }  // namespace

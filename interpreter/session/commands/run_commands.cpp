@@ -72,10 +72,17 @@ void CommandRunner::simu() {
     fail(cmd_.offset, "more than 50 million store points; choose a larger store interval",
          cmd_.verb.length());
   const std::vector<int> store = store_list();
-  std::optional<Diagnostic> failure;
+  std::shared_ptr<const Results> r;
   {
     ProgressBar bar(req.t0, req.t1);
-    failure = s_.simulate(req, store, [&](double t) { bar.update(t); }).results->failure;
+    r = s_.simulate(req, store, [&](double t) { bar.update(t); });
+  }
+  const std::optional<Diagnostic>& failure = r->failure;
+  if (r->interrupted) {
+    // Not an error: the user asked for it, and nothing is lost.
+    s_.out() << "simu: " << failure->message << "; the " << r->rows() << " points up to there are kept (run "
+             << r->number << ")\n";
+    return;
   }
   if (failure) {
     UserError e;
@@ -83,7 +90,9 @@ void CommandRunner::simu() {
     d.source = src_;
     d.offset = cmd_.offset;
     d.length = cmd_.verb.length();
-    d.message = "simulation failed: " + d.message + "; the results up to there are kept";
+    d.message = "simulation failed: " + d.message +
+                (r->number > 0 ? "; the results up to there are kept"
+                               : " (no step was made; the last run stays the latest)");
     e.diagnostics.add(d);
     throw e;
   }

@@ -100,7 +100,7 @@ TEST_F(ClydeRepl, CtrlCStopsALongRunAndKeepsItsResults) {
   p->type("syst decay\ralgor rk4 1e-5\rsimu 0 1000000 1\r");
   p->drain(std::chrono::milliseconds(700));  // long enough for the progress bar
   p->type(kCtrlC);
-  ASSERT_TRUE(p->expect("simulation failed: interrupted at t = ")) << p->printable_output();
+  ASSERT_TRUE(p->expect("simu: interrupted at t = ")) << p->printable_output();
   ASSERT_TRUE(p->expect("> "));
   p->type("export part.csv\r");
   ASSERT_TRUE(p->expect("> "));

@@ -262,7 +262,7 @@ END
   EXPECT_FALSE(run("syst bad\nsimu 0 1"));
   EXPECT_EQ(err(),
             "cmd:2:1: error: simulation failed: at t = 0 (the start) the derivatives are not "
-            "finite: d/dt x; the results up to there are kept\n"
+            "finite: d/dt x (no step was made; the last run stays the latest)\n"
             "  simu 0 1\n"
             "  ^~~~\n"
             "bad.t:4:1: note: q[bad] = inf (with d = 0)\n"
@@ -271,7 +271,7 @@ END
             "bad.t:5:1: note: dx[bad] = inf (with q = inf, x = 1)\n"
             "  dx = q*x\n"
             "  ^~\n");
-  EXPECT_EQ(results().rows(), 1u);
+  EXPECT_EQ(session().results(), nullptr);  // a run refused at the start is not kept
 }
 
 }  // namespace

@@ -122,6 +122,18 @@ TEST_F(SessionCommands, FilesThatCannotBeReadSayWhatWasLookedFor) {
   EXPECT_NE(err().find("cmd:1:8: error: another system is named 'meas'"), std::string::npos) << err();
 }
 
+TEST_F(SessionCommands, ARunRefusedBeforeItsFirstStepLeavesTheLatestRun) {
+  write("pole.t", "CONTINUOUS SYSTEM pole\nSTATE x\nDER dx\ndx = -x + 1/(x - c)\nc: 0\nx: 1\nEND\n");
+  ASSERT_TRUE(run("syst pole\nsimu 0 1 0.5")) << err();
+  EXPECT_FALSE(run("par c: 1\nsimu"));
+  EXPECT_NE(err().find("(no step was made; the last run stays the latest)"), std::string::npos) << err();
+  ASSERT_TRUE(run("disp runs")) << err();
+  EXPECT_EQ(out(), "run 1: 0 to 1, dopri45  (latest)\n");
+  EXPECT_EQ(results().rows(), 3u);
+  ASSERT_TRUE(run("par c: 0\nsimu\ndisp runs")) << err();
+  EXPECT_NE(out().find("run 2: 0 to 1, dopri45  (latest)"), std::string::npos) << out();
+}
+
 TEST_F(SessionCommands, AMacroTypedAtThePromptRunsLikeAFile) {
   write("decay.t", kDecay);
   ASSERT_TRUE(run("macro twice\nsimu 0 1 1\nsimu\nend\nsyst decay\ntwice")) << err();
@@ -176,9 +188,12 @@ TEST_F(SessionCommands, AnInterruptStopsTheRunAndKeepsItsResults) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
     session().interrupt_flag() = true;
   });
-  EXPECT_FALSE(run("simu 0 1000 0.001"));
+  // An interruption is not an error: it says what was kept.
+  EXPECT_TRUE(run("simu 0 1000 0.001")) << err();
   stopper.join();
-  EXPECT_NE(err().find("simulation failed: interrupted at t = "), std::string::npos) << err();
+  EXPECT_EQ(out().rfind("simu: interrupted at t = ", 0), 0u) << out();
+  EXPECT_NE(out().find(" points up to there are kept (run 1)\n"), std::string::npos) << out();
+  EXPECT_EQ(err(), "");
   ASSERT_GT(results().rows(), 1u);
   EXPECT_LT(results().time.back(), 1000.0);
   ASSERT_TRUE(run("export part.csv")) << err();
