@@ -71,5 +71,6 @@ clyde_room(clyde_repl ${I}/repl SOURCES repl/line_reader.cpp repl/completion.cpp
 
 add_executable(clyde repl/main.cpp)
 target_link_libraries(clyde PRIVATE clyde_repl clyde_blocks)
+target_compile_definitions(clyde PRIVATE CLYDE_VERSION="${PROJECT_VERSION}")
 # build/clyde, where scripts/clyde and the documentation expect it.
 set_target_properties(clyde PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -32,7 +32,9 @@ void usage(std::ostream& o) {
   o << "usage: clyde [FILE.t ...] [-e COMMAND ...]\n"
        "  FILE.t      run a command file (or the macro it defines)\n"
        "  -e COMMAND  run one command line (may be repeated)\n"
-       "  with neither, commands are read from stdin (a prompt on a terminal)\n";
+       "  with neither, commands are read from stdin (a prompt on a terminal)\n"
+       "  --version   print Clyde's version\n"
+       "  --help      print this\n";
 }
 
 }  // namespace
@@ -55,6 +57,9 @@ int main(int argc, char** argv) {
       items.push_back({true, argv[++i]});
     } else if (a == "-h" || a == "--help") {
       usage(std::cout);
+      return 0;
+    } else if (a == "--version") {
+      std::cout << "Clyde " CLYDE_VERSION "\n";
       return 0;
     } else if (a.size() > 1 && a[0] == '-') {
       std::cerr << "clyde: unknown option '" << a << "'\n";
@@ -89,6 +94,7 @@ int main(int argc, char** argv) {
     clyde::interp::LineReader reader(
         "clyde", clyde::interp::default_history_path(),
         [&](const std::string& l, size_t c) { return clyde::interp::complete(session, l, c); });
+    std::cout << "Clyde " CLYDE_VERSION " \u2014 help for commands, stop to leave\n";
     for (int n = 1;; ++n) {
       const auto line = reader.read(session.defining_macro()
                                         ? std::string(clyde::interp::LineReader::continuation_prompt)

@@ -21,6 +21,9 @@ void CommandRunner::draw() {
   // when stdout is a terminal, nothing in batch runs (HCOPY still writes).
   const char* env = std::getenv("CLYDE_PLOT");
   const std::string mode = env ? ast::lower(env) : (isatty(STDOUT_FILENO) ? "window" : "none");
+  if (mode != "window" && mode != "terminal" && mode != "none")
+    fail(cmd_.offset, "CLYDE_PLOT is '" + std::string(env) + "'; it must be window, terminal or none",
+         cmd_.verb.length());
   if (mode == "none" || s_.plot().empty()) return;
   Target target;
   target.kind = mode == "terminal" ? Output::Terminal : Output::Window;

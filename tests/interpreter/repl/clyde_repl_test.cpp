@@ -47,6 +47,9 @@ class ClydeRepl : public ::testing::Test {
     o.env = {{"CLYDE_HISTORY", (dir_ / "history").string()}, {"HOME", dir_.string()},
              {"CLYDE_PLOT", "none"}, {"CLYDE_PATH", ""}};
     auto p = std::make_unique<PtyProcess>(std::vector<std::string>{CLYDE_BINARY}, o);
+    // A start-up line at an interactive prompt only (the golden tests,
+    // piped or batch, have none).
+    EXPECT_TRUE(p->expect("Clyde 0.1 \u2014 help for commands, stop to leave")) << p->printable_output();
     EXPECT_TRUE(p->expect("> ")) << p->printable_output();
     return p;
   }

@@ -36,6 +36,15 @@ TEST_F(PlotCommands, ShowOverlaysANewRunOnTheEarlierOnes) {
   EXPECT_EQ(count(svg, "<text>two rates</text>"), 1);
 }
 
+TEST_F(PlotCommands, AnUnknownPlotModeListsTheChoices) {
+  setenv("CLYDE_PLOT", "bogus", 1);
+  EXPECT_FALSE(run("syst decay\nsimu 0 1 0.01\nplot x"));
+  setenv("CLYDE_PLOT", "none", 1);
+  EXPECT_NE(err().find("cmd:3:1: error: CLYDE_PLOT is 'bogus'; it must be window, terminal or none"),
+            std::string::npos)
+      << err();
+}
+
 TEST_F(PlotCommands, PlotReplacesAndSplitMakesPanels) {
   ASSERT_TRUE(run("syst decay\nsimu 0 1 0.01\nsplit 2 1\nplot x\nsplit 2 1 2\nplot dx\nplot x(dx)\n"
                   "hcopy p.svg"))

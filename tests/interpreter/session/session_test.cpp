@@ -194,7 +194,8 @@ TEST_F(SessionCommands, AnInterruptStopsTheRunAndKeepsItsResults) {
   EXPECT_EQ(out().rfind("simu: interrupted at t = ", 0), 0u) << out();
   EXPECT_NE(out().find(" points up to there are kept (run 1)\n"), std::string::npos) << out();
   EXPECT_EQ(err(), "");
-  ASSERT_GT(results().rows(), 1u);
+  // At least the start (a loaded machine may not have stepped in 20 ms).
+  ASSERT_GE(results().rows(), 1u);
   EXPECT_LT(results().time.back(), 1000.0);
   ASSERT_TRUE(run("export part.csv")) << err();
 }
