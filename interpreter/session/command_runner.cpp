@@ -170,11 +170,52 @@ int CommandRunner::variable(size_t i) {
   return variable(name, system, a.offset, std::max<uint32_t>(1, a.end - a.offset));
 }
 
+namespace {
+
+// Commands that, given no arguments, repeat their last ones (as SIMNON's
+// did; `simu` keeps its own last interval).
+bool repeats_arguments(std::string_view verb) {
+  return verb == "plot" || verb == "hcopy" || verb == "freq" || verb == "export";
+}
+
+// A word as it would be typed: quoted when it has a blank or a quote.
+std::string typed(const std::string& word, bool quoted) {
+  if (!quoted && word.find_first_of(" \t'\"") == std::string::npos && !word.empty()) return word;
+  std::string out = "'";
+  for (char c : word) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+}  // namespace
+
 void CommandRunner::execute() {
   const CommandInfo* info = find_command(cmd_.verb.key);
   if (!info->handler)
     fail(cmd_.offset, "'" + cmd_.verb.text + "' works in macros and command files", cmd_.verb.length());
+  const bool repeating = repeats_arguments(info->name);
+  if (repeating && cmd_.args.empty()) {
+    if (const std::string* last = s_.last_arguments(info->name)) {
+      // The last arguments, as they were after substitution, as a command line of their own.
+      auto src = std::make_shared<const Source>("<last " + std::string(info->name) + ">",
+                                                std::string(info->name) + " " + *last);
+      Diagnostics diags;
+      const ast::CommandFile file = parse_command_file(src, diags);
+      if (diags.has_errors() || file.commands.size() != 1) throw UserError{diags};
+      CommandRunner(s_, file.commands[0], src).execute();
+      return;
+    }
+  }
+  // The words as the handler will see them, taken before it runs (a
+  // handler may change what `$name` means, as LET does).
+  std::string words;
+  if (repeating)
+    for (size_t i = 0; i < cmd_.args.size(); ++i) {
+      const ast::CommandArg& a = cmd_.args[i];
+      if (a.kind == ast::CommandArg::Kind::Assignment) break;
+      words += (i ? " " : "") + typed(word(i), a.kind == ast::CommandArg::Kind::Quoted);
+    }
   (this->*(info->handler))();
+  if (repeating && !cmd_.args.empty()) s_.remember_arguments(info->name, words);
 }
 
 }  // namespace clyde::interp

@@ -146,6 +146,11 @@ std::optional<double> Session::macro_variable(const std::string& key) const {
   return it->second;
 }
 
+const std::string* Session::last_arguments(std::string_view verb) const {
+  auto it = last_args_.find(std::string(verb));
+  return it != last_args_.end() ? &it->second : nullptr;
+}
+
 std::vector<fs::path> Session::search_path() const {
   std::vector<fs::path> dirs = {fs::path(".")};
   if (!frames_.empty() && frames_.back().directory != fs::path("."))

@@ -154,6 +154,11 @@ class Session {
   // macro variable (LET, FOR), or a model variable's current value.
   std::optional<double> name_value(const ast::Ref& ref, const SourcePtr& src, Diagnostics& diags);
 
+  // The arguments a command last ran with (after macro substitution), for
+  // the commands that repeat them when given none.
+  const std::string* last_arguments(std::string_view verb) const;
+  void remember_arguments(std::string_view verb, std::string words) { last_args_[std::string(verb)] = std::move(words); }
+
   // ---- plotting ------------------------------------------------------------
   PlotState& plot() { return plot_; }
   Gnuplot& gnuplot();  // started on first use
@@ -195,6 +200,7 @@ class Session {
   std::unique_ptr<Gnuplot> gnuplot_;
   std::map<std::string, Macro> macros_;
   std::map<std::string, double> variables_;
+  std::map<std::string, std::string> last_args_;
   std::vector<Frame> frames_;
   std::optional<Macro> defining_;  // a macro definition being read (MACRO ... END)
   bool stopped_ = false;

@@ -45,6 +45,14 @@ TEST_F(PlotCommands, AnUnknownPlotModeListsTheChoices) {
       << err();
 }
 
+TEST_F(PlotCommands, PlotAndHcopyAloneRepeatTheirLastArguments) {
+  ASSERT_TRUE(run("syst decay\nsimu 0 1 0.01\nplot x dx\nhcopy a.svg\npar k: 1\nsimu\nplot\nhcopy")) << err();
+  const std::string svg = read("a.svg");
+  EXPECT_EQ(count(svg, "<text>x</text>"), 1) << "plot alone drew x and dx again, of the latest run";
+  EXPECT_EQ(count(svg, "<text>dx</text>"), 1);
+  EXPECT_EQ(count(svg, "(run 1)"), 0) << "plot replaced the panel";
+}
+
 TEST_F(PlotCommands, PlotReplacesAndSplitMakesPanels) {
   ASSERT_TRUE(run("syst decay\nsimu 0 1 0.01\nsplit 2 1\nplot x\nsplit 2 1 2\nplot dx\nplot x(dx)\n"
                   "hcopy p.svg"))

@@ -134,6 +134,18 @@ TEST_F(SessionCommands, ARunRefusedBeforeItsFirstStepLeavesTheLatestRun) {
   EXPECT_NE(out().find("run 2: 0 to 1, dopri45  (latest)"), std::string::npos) << out();
 }
 
+TEST_F(SessionCommands, ExportAndFreqRepeatTheirLastArguments) {
+  write("decay.t", kDecay);
+  write("rate.t", "MACRO rate file\nexport file x\nEND\n");
+  EXPECT_FALSE(run("syst decay\nexport"));  // no last arguments yet
+  EXPECT_NE(err().find("missing argument (usage: export FILE [VAR ...])"), std::string::npos) << err();
+  ASSERT_TRUE(run("simu 0 1 0.5\nrate 'my run.csv'\nsimu 0 2 1\nexport")) << err();
+  EXPECT_EQ(read("my run.csv").substr(0, 8), "t,x\n0,1\n") << read("my run.csv");
+  EXPECT_NE(read("my run.csv").find("\n2,"), std::string::npos) << "the second run, written again";
+  EXPECT_FALSE(run("freq"));
+  EXPECT_NE(err().find("missing argument"), std::string::npos) << err();
+}
+
 TEST_F(SessionCommands, AMacroTypedAtThePromptRunsLikeAFile) {
   write("decay.t", kDecay);
   ASSERT_TRUE(run("macro twice\nsimu 0 1 1\nsimu\nend\nsyst decay\ntwice")) << err();
