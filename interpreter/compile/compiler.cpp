@@ -61,9 +61,10 @@ Variability Compiler::variability_of(uint32_t a, uint32_t b, uint32_t c, int ari
   return v;
 }
 
-uint32_t Compiler::emit(Op op, uint32_t a, uint32_t b, uint32_t c, int arity) {
+uint32_t Compiler::emit(Op op, uint32_t a, uint32_t b, uint32_t c) {
+  const int arity = op_operands(op);
   if (arity < 2) b = 0;
-  if (arity < 3 && op != Op::Select) c = 0;
+  if (arity < 3) c = 0;
   if (op == Op::Select && slots_.variability(a) == Variability::Const)
     return slots_.initial(a) != 0 ? b : c;
   // Exact identities (x*1, x+0, ...) and x*0 = 0: symbolic dynamics is full
@@ -84,7 +85,7 @@ uint32_t Compiler::emit(Op op, uint32_t a, uint32_t b, uint32_t c, int arity) {
       break;
     case Op::Sub:
       if (is(b, 0)) return a;
-      if (is(a, 0)) return emit(Op::Neg, b, 0, 0, 1);
+      if (is(a, 0)) return emit(Op::Neg, b);
       break;
     case Op::Div:
       if (is(b, 1)) return a;
@@ -95,7 +96,8 @@ uint32_t Compiler::emit(Op op, uint32_t a, uint32_t b, uint32_t c, int arity) {
   if (v == Variability::Const) {
     const double x = slots_.initial(a);
     const double y = arity >= 2 ? slots_.initial(b) : 0.0;
-    return slots_.constant(apply(op, x, y));
+    const double z = arity >= 3 ? slots_.initial(c) : 0.0;
+    return slots_.constant(apply(op, x, y, z));
   }
   const bool per_run = initial_phase_ || v == Variability::Run;
   Op final_op = op;
@@ -113,7 +115,7 @@ uint32_t Compiler::emit(Op op, uint32_t a, uint32_t b, uint32_t c, int arity) {
   temporary_[dst] = 1;
   uint32_t c_field = c;
   if (is_locked(final_op)) {
-    Mode m{final_op, a, b, n_roots_, final_op == Op::FloorM ? 2 : 1, statement_};
+    Mode m{final_op, a, b, n_roots_, op_info(final_op).roots, statement_};
     n_roots_ += m.n_roots;
     c_field = static_cast<uint32_t>(modes_.size());
     modes_.push_back(m);
@@ -137,12 +139,8 @@ uint32_t Compiler::value(const ast::Expr& e) {
           return (*resolve_)(n);
         } else if constexpr (std::is_same_v<T, ast::Unary>) {
           const uint32_t x = value(*n.operand);
-          switch (n.op) {
-            case ast::UnaryOp::Plus: return x;
-            case ast::UnaryOp::Minus: return emit(Op::Neg, x, 0, 0, 1);
-            case ast::UnaryOp::Not: return emit(Op::Not, x, 0, 0, 1);
-          }
-          return x;
+          // +x is x itself, not a copy.
+          return n.op == ast::UnaryOp::Plus ? x : emit(unary_op(n.op), x);
         } else if constexpr (std::is_same_v<T, ast::Binary>) {
           if (n.op == ast::BinaryOp::Mul || n.op == ast::BinaryOp::Add || n.op == ast::BinaryOp::Sub)
             return chain(e);
@@ -152,21 +150,21 @@ uint32_t Compiler::value(const ast::Expr& e) {
           // x^2 is exactly x*x; other powers keep pow()'s rounding.
           if (op == Op::Pow && slots_.variability(r) == Variability::Const &&
               slots_.initial(r) == 2.0)
-            return emit(Op::Square, l, 0, 0, 1);
+            return emit(Op::Square, l);
           return emit(op, l, r);
         } else if constexpr (std::is_same_v<T, ast::Call>) {
           const Builtin* f = find_builtin(n.function.key);
           assert(f && "the checker rejects unknown functions");
           std::vector<uint32_t> args;
           for (const auto& a : n.args) args.push_back(value(*a));
-          if (f->max_args == 1) return emit(f->op, args[0], 0, 0, 1);
+          if (f->max_args == 1) return emit(f->op, args[0]);
           if (f->op == Op::Mod && lock_modes_ &&
               slots_.variability(args[1]) == Variability::Const && slots_.initial(args[1]) != 0 &&
               variability_of(args[0], args[1], 0, 2) == Variability::Dynamic) {
             // mod(a, b) = a - b floor(a/b): written out so that the floor is
             // a locked mode whose jumps the solver locates.
             const uint32_t q = emit(Op::Div, args[0], args[1]);
-            const uint32_t fl = emit(Op::Floor, q, 0, 0, 1);
+            const uint32_t fl = emit(Op::Floor, q);
             return emit(Op::Sub, args[0], emit(Op::Mul, args[1], fl));
           }
           uint32_t acc = emit(f->op, args[0], args[1]);
@@ -177,7 +175,7 @@ uint32_t Compiler::value(const ast::Expr& e) {
           const uint32_t t = value(*n.then_value);
           const uint32_t f = value(*n.else_value);
           if (t == f) return t;
-          return emit(Op::Select, c, t, f, 3);
+          return emit(Op::Select, c, t, f);
         }
       },
       e.node);
@@ -224,7 +222,7 @@ uint32_t Compiler::chain(const ast::Expr& e) {
   // Folds a list left to right as the source would.
   auto fold = [&](const std::vector<std::pair<uint32_t, bool>>& list) {
     uint32_t acc = list[0].first;
-    if (list[0].second) acc = emit(Op::Neg, acc, 0, 0, 1);
+    if (list[0].second) acc = emit(Op::Neg, acc);
     for (size_t i = 1; i < list.size(); ++i)
       acc = emit(list[i].second ? Op::Sub : join, acc, list[i].first);
     return acc;
@@ -266,19 +264,8 @@ void fuse_multiply_add(std::vector<Instr>& code, const std::vector<char>& tempor
   std::vector<int> uses(temporary.size(), 0);
   auto operands = [](const Instr& in, auto&& f) {
     f(in.a);
-    switch (in.op) {
-      case Op::Copy: case Op::Neg: case Op::Square: case Op::Cube: case Op::Sin: case Op::Cos:
-      case Op::Tan: case Op::Asin: case Op::Acos: case Op::Atan: case Op::Sinh: case Op::Cosh:
-      case Op::Tanh: case Op::Exp: case Op::Log: case Op::Log10: case Op::Sqrt: case Op::Abs:
-      case Op::Sign: case Op::Floor: case Op::Not: case Op::SinCos: case Op::AbsM:
-      case Op::SignM: case Op::FloorM:
-        break;
-      case Op::Select: case Op::MulAdd: case Op::MulSub: case Op::SubMul:
-        f(in.b);
-        f(in.c);
-        break;
-      default: f(in.b);
-    }
+    if (op_operands(in.op) >= 2) f(in.b);
+    if (op_operands(in.op) >= 3) f(in.c);
   };
   for (const Instr& in : code)
     operands(in, [&](uint32_t s) { if (s < uses.size()) ++uses[s]; });

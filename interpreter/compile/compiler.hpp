@@ -67,7 +67,8 @@ class Compiler {
   using Key = std::tuple<Op, uint32_t, uint32_t, uint32_t>;
   uint32_t value(const ast::Expr& e);
   uint32_t chain(const ast::Expr& e);
-  uint32_t emit(Op op, uint32_t a, uint32_t b = 0, uint32_t c = 0, int arity = 2);
+  // Operands beyond the operation's count (ops/op_table.hpp) are ignored.
+  uint32_t emit(Op op, uint32_t a, uint32_t b = 0, uint32_t c = 0);
   Variability variability_of(uint32_t a, uint32_t b, uint32_t c, int arity);
 
   SlotTable& slots_;

@@ -8,90 +8,55 @@
 namespace clyde::interp {
 namespace {
 
+// Every operation but the special ones is a case expanded from its row in
+// ops/op_table.hpp; the switch has no default, so an operation without a
+// case fails the build (-Wswitch).
+static_assert(op_info(Op::SinCos).kind == OpKind::Special &&
+                  op_info(Op::Call).kind == OpKind::Special,
+              "execute() runs SinCos and Call by hand");
+
 template <bool Update>
 inline void execute(const Tape& tape, double* s, const double* modes_in, double* modes_out,
                     const double* forced) {
   for (const Instr& in : tape.code) {
     const double a = s[in.a];
+    // References, so that an operand an operation does not read is not loaded.
+#define CLYDE_TAPE_PLAIN(Name, name, operands, value) \
+  case Op::Name: {                                    \
+    [[maybe_unused]] const double& b = s[in.b];       \
+    [[maybe_unused]] const double& c = s[in.c];       \
+    s[in.dst] = (value);                              \
+    break;                                            \
+  }
+#define CLYDE_TAPE_LOCKED(Name, name, operands, Plain, roots, mode, value) \
+  case Op::Name: {                                                         \
+    [[maybe_unused]] const double& b = s[in.b];                            \
+    double m;                                                              \
+    if constexpr (Update) {                                                \
+      m = (mode);                                                          \
+      if (forced && !std::isnan(forced[in.c])) m = forced[in.c];           \
+      modes_out[in.c] = m;                                                 \
+    } else {                                                               \
+      m = modes_in[in.c];                                                  \
+    }                                                                      \
+    s[in.dst] = (value);                                                   \
+    break;                                                                 \
+  }
+#define CLYDE_TAPE_SPECIAL(...)
     switch (in.op) {
+      CLYDE_OPS(CLYDE_TAPE_PLAIN, CLYDE_TAPE_SPECIAL, CLYDE_TAPE_LOCKED)
+      case Op::SinCos: ::sincos(a, &s[in.dst], &s[in.c]); break;
       case Op::Call: {
         const BlockCall& call = (*tape.calls)[in.c];
         BlockValues values(s, call.slots);
         call.block->evaluate(call.unit, values);
         break;
       }
-      case Op::Copy: s[in.dst] = a; break;
-      case Op::Add: s[in.dst] = a + s[in.b]; break;
-      case Op::Sub: s[in.dst] = a - s[in.b]; break;
-      case Op::Mul: s[in.dst] = a * s[in.b]; break;
-      case Op::Div: s[in.dst] = a / s[in.b]; break;
-      case Op::Neg: s[in.dst] = -a; break;
-      case Op::Pow: s[in.dst] = std::pow(a, s[in.b]); break;
-      case Op::Square: s[in.dst] = a * a; break;
-      case Op::Cube: s[in.dst] = a * a * a; break;
-      case Op::Sin: s[in.dst] = std::sin(a); break;
-      case Op::Cos: s[in.dst] = std::cos(a); break;
-      case Op::Tan: s[in.dst] = std::tan(a); break;
-      case Op::Asin: s[in.dst] = std::asin(a); break;
-      case Op::Acos: s[in.dst] = std::acos(a); break;
-      case Op::Atan: s[in.dst] = std::atan(a); break;
-      case Op::Sinh: s[in.dst] = std::sinh(a); break;
-      case Op::Cosh: s[in.dst] = std::cosh(a); break;
-      case Op::Tanh: s[in.dst] = std::tanh(a); break;
-      case Op::Exp: s[in.dst] = std::exp(a); break;
-      case Op::Log: s[in.dst] = std::log(a); break;
-      case Op::Log10: s[in.dst] = std::log10(a); break;
-      case Op::Sqrt: s[in.dst] = std::sqrt(a); break;
-      case Op::Abs: s[in.dst] = std::fabs(a); break;
-      case Op::Sign: s[in.dst] = sign_of(a); break;
-      case Op::Floor: s[in.dst] = std::floor(a); break;
-      case Op::Atan2: s[in.dst] = std::atan2(a, s[in.b]); break;
-      case Op::Min: s[in.dst] = std::fmin(a, s[in.b]); break;
-      case Op::Max: s[in.dst] = std::fmax(a, s[in.b]); break;
-      case Op::Mod: s[in.dst] = mod_of(a, s[in.b]); break;
-      case Op::Lt: s[in.dst] = truth(a < s[in.b]); break;
-      case Op::Le: s[in.dst] = truth(a <= s[in.b]); break;
-      case Op::Gt: s[in.dst] = truth(a > s[in.b]); break;
-      case Op::Ge: s[in.dst] = truth(a >= s[in.b]); break;
-      case Op::Eq: s[in.dst] = truth(a == s[in.b]); break;
-      case Op::Ne: s[in.dst] = truth(a != s[in.b]); break;
-      case Op::And: s[in.dst] = truth(a != 0 && s[in.b] != 0); break;
-      case Op::Or: s[in.dst] = truth(a != 0 || s[in.b] != 0); break;
-      case Op::Not: s[in.dst] = truth(a == 0); break;
-      case Op::Select: s[in.dst] = a != 0 ? s[in.b] : s[in.c]; break;
-      case Op::SinCos: ::sincos(a, &s[in.dst], &s[in.c]); break;
-      case Op::MulAdd: s[in.dst] = a * s[in.b] + s[in.c]; break;
-      case Op::MulSub: s[in.dst] = a * s[in.b] - s[in.c]; break;
-      case Op::SubMul: s[in.dst] = s[in.c] - a * s[in.b]; break;
-      default: {
-        // Locked operations: the mode holds the branch.
-        double m;
-        if constexpr (Update) {
-          const double f = forced ? forced[in.c] : std::nan("");
-          switch (in.op) {
-            case Op::AbsM: m = a >= 0; break;
-            case Op::SignM: m = sign_of(a); break;
-            case Op::MinM: m = a <= s[in.b]; break;
-            case Op::MaxM: m = a >= s[in.b]; break;
-            case Op::FloorM: m = std::floor(a); break;
-            default: m = apply(in.op, a, s[in.b]); break;
-          }
-          if (!std::isnan(f)) m = f;
-          modes_out[in.c] = m;
-        } else {
-          m = modes_in[in.c];
-        }
-        switch (in.op) {
-          case Op::AbsM: s[in.dst] = m != 0 ? a : -a; break;
-          // A sign locked at 0 (its operand started exactly at zero) follows
-          // the operand until the first crossing locks it.
-          case Op::SignM: s[in.dst] = m != 0 ? m : sign_of(a); break;
-          case Op::MinM:
-          case Op::MaxM: s[in.dst] = m != 0 ? a : s[in.b]; break;
-          default: s[in.dst] = m; break;  // relations and floor
-        }
-      }
+      case Op::Count: break;
     }
+#undef CLYDE_TAPE_PLAIN
+#undef CLYDE_TAPE_LOCKED
+#undef CLYDE_TAPE_SPECIAL
   }
 }
 
@@ -146,18 +111,11 @@ std::string disassemble(const Tape& tape) {
   for (const Instr& in : tape.code) {
     out << "s" << in.dst << " = " << op_name(in.op) << " s" << in.a;
     switch (in.op) {
-      case Op::Copy: case Op::Neg: case Op::Square: case Op::Cube: case Op::Sin: case Op::Cos:
-      case Op::Tan: case Op::Asin: case Op::Acos: case Op::Atan: case Op::Sinh: case Op::Cosh:
-      case Op::Tanh: case Op::Exp: case Op::Log: case Op::Log10: case Op::Sqrt: case Op::Abs:
-      case Op::Sign: case Op::Floor: case Op::Not:
-        break;
-      case Op::Select: out << " s" << in.b << " s" << in.c; break;
       case Op::SinCos: out << " (cos to s" << in.c << ")"; break;
-      case Op::MulAdd: case Op::MulSub: case Op::SubMul: out << " s" << in.b << " s" << in.c; break;
       case Op::Call: out << " (block call " << in.c << ")"; break;
-      case Op::AbsM: case Op::SignM: case Op::FloorM: out << " m" << in.c; break;
       default:
-        out << " s" << in.b;
+        if (op_operands(in.op) >= 2) out << " s" << in.b;
+        if (op_operands(in.op) >= 3) out << " s" << in.c;
         if (is_locked(in.op)) out << " m" << in.c;
     }
     out << '\n';

@@ -4,19 +4,26 @@
 
 namespace clyde::interp {
 
+namespace {
+
+// A function of as many arguments as its operation has operands.
+constexpr Builtin fixed(std::string_view name, Op op) {
+  return {name, op, op_operands(op), op_operands(op)};
+}
+// min and max fold any number of arguments, two at a time.
+constexpr Builtin folded(std::string_view name, Op op) { return {name, op, op_operands(op), -1}; }
+
+}  // namespace
+
 const std::vector<Builtin>& builtins() {
   static const std::vector<Builtin> table = {
-      {"sin", Op::Sin, 1, 1},     {"cos", Op::Cos, 1, 1},
-      {"tan", Op::Tan, 1, 1},     {"asin", Op::Asin, 1, 1},
-      {"acos", Op::Acos, 1, 1},   {"atan", Op::Atan, 1, 1},
-      {"atan2", Op::Atan2, 2, 2}, {"sinh", Op::Sinh, 1, 1},
-      {"cosh", Op::Cosh, 1, 1},   {"tanh", Op::Tanh, 1, 1},
-      {"exp", Op::Exp, 1, 1},     {"ln", Op::Log, 1, 1},
-      {"log", Op::Log, 1, 1},     {"log10", Op::Log10, 1, 1},
-      {"sqrt", Op::Sqrt, 1, 1},   {"abs", Op::Abs, 1, 1},
-      {"sign", Op::Sign, 1, 1},   {"min", Op::Min, 2, -1},
-      {"max", Op::Max, 2, -1},    {"mod", Op::Mod, 2, 2},
-      {"floor", Op::Floor, 1, 1},
+      fixed("sin", Op::Sin),     fixed("cos", Op::Cos),     fixed("tan", Op::Tan),
+      fixed("asin", Op::Asin),   fixed("acos", Op::Acos),   fixed("atan", Op::Atan),
+      fixed("atan2", Op::Atan2), fixed("sinh", Op::Sinh),   fixed("cosh", Op::Cosh),
+      fixed("tanh", Op::Tanh),   fixed("exp", Op::Exp),     fixed("ln", Op::Log),
+      fixed("log", Op::Log),     fixed("log10", Op::Log10), fixed("sqrt", Op::Sqrt),
+      fixed("abs", Op::Abs),     fixed("sign", Op::Sign),   folded("min", Op::Min),
+      folded("max", Op::Max),    fixed("mod", Op::Mod),     fixed("floor", Op::Floor),
   };
   return table;
 }
@@ -25,6 +32,15 @@ const Builtin* find_builtin(std::string_view lower_name) {
   for (const Builtin& b : builtins())
     if (b.name == lower_name) return &b;
   return nullptr;
+}
+
+Op unary_op(ast::UnaryOp op) {
+  switch (op) {
+    case ast::UnaryOp::Plus: return Op::Copy;
+    case ast::UnaryOp::Minus: return Op::Neg;
+    case ast::UnaryOp::Not: return Op::Not;
+  }
+  return Op::Count;
 }
 
 Op binary_op(ast::BinaryOp op) {

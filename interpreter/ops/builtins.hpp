@@ -1,5 +1,5 @@
 // The functions and constants a Clyde expression may call: name, arity and
-// the tape operation that computes it.
+// the tape operation that computes it (ops/op_table.hpp gives the arity).
 #pragma once
 
 #include <optional>
@@ -21,7 +21,8 @@ struct Builtin {
 const Builtin* find_builtin(std::string_view lower_name);
 const std::vector<Builtin>& builtins();
 
-// The operation of a binary operator of the language.
+// The operation of a unary or binary operator of the language.
+Op unary_op(ast::UnaryOp op);
 Op binary_op(ast::BinaryOp op);
 
 // Built-in constants (pi).

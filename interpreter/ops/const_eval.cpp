@@ -22,12 +22,7 @@ struct Evaluator {
   std::optional<double> eval_node(const ast::Expr&, const ast::Unary& u) {
     auto v = eval(*u.operand);
     if (!v) return v;
-    switch (u.op) {
-      case ast::UnaryOp::Minus: return -*v;
-      case ast::UnaryOp::Plus: return *v;
-      case ast::UnaryOp::Not: return truth(*v == 0);
-    }
-    return v;
+    return apply(unary_op(u.op), *v);
   }
   std::optional<double> eval_node(const ast::Expr&, const ast::Binary& b) {
     auto l = eval(*b.lhs);

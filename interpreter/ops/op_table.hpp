@@ -1,0 +1,85 @@
+// The one list of the tape's operations, a row each, in enum order. The enum
+// Op, op_name, each operation's operand count, apply() (ops.hpp), the locked
+// variants and the tape's dispatch (compile/tape.cpp) are all expanded from
+// these rows, so adding an operation is adding a row (and, for a SPECIAL
+// row, its case in the tape, which the compiler then demands).
+//
+// PLAIN(Name, "name", operands, value)
+//   `value` is an expression of the operand values a, b, c.
+// SPECIAL(Name, "name", operands)
+//   run by hand in the tape: more than one result (sincos) or none (call).
+// LOCKED(Name, "name", operands, Plain, roots, mode, value)
+//   Plain with its branch locked between solver events. `mode` is the branch
+//   taken from the operands a, b when modes are updated; `value` is the
+//   result from the mode m and the operands; `roots` is the number of root
+//   functions that watch for the switch (compile/tape.cpp mode_roots).
+//
+// The helpers the expressions use (truth, sign_of, mod_of) are in ops.hpp.
+#pragma once
+
+#define CLYDE_OPS(PLAIN, SPECIAL, LOCKED)                                   \
+  PLAIN(Copy, "copy", 1, a)                                                 \
+  /* arithmetic */                                                          \
+  PLAIN(Add, "add", 2, a + b)                                               \
+  PLAIN(Sub, "sub", 2, a - b)                                               \
+  PLAIN(Mul, "mul", 2, a * b)                                               \
+  PLAIN(Div, "div", 2, a / b)                                               \
+  PLAIN(Neg, "neg", 1, -a)                                                  \
+  PLAIN(Pow, "pow", 2, std::pow(a, b))                                      \
+  PLAIN(Square, "square", 1, a * a)                                         \
+  PLAIN(Cube, "cube", 1, a * a * a)                                         \
+  /* functions of one argument */                                           \
+  PLAIN(Sin, "sin", 1, std::sin(a))                                         \
+  PLAIN(Cos, "cos", 1, std::cos(a))                                         \
+  PLAIN(Tan, "tan", 1, std::tan(a))                                         \
+  PLAIN(Asin, "asin", 1, std::asin(a))                                      \
+  PLAIN(Acos, "acos", 1, std::acos(a))                                      \
+  PLAIN(Atan, "atan", 1, std::atan(a))                                      \
+  PLAIN(Sinh, "sinh", 1, std::sinh(a))                                      \
+  PLAIN(Cosh, "cosh", 1, std::cosh(a))                                      \
+  PLAIN(Tanh, "tanh", 1, std::tanh(a))                                      \
+  PLAIN(Exp, "exp", 1, std::exp(a))                                         \
+  PLAIN(Log, "log", 1, std::log(a))                                         \
+  PLAIN(Log10, "log10", 1, std::log10(a))                                   \
+  PLAIN(Sqrt, "sqrt", 1, std::sqrt(a))                                      \
+  PLAIN(Abs, "abs", 1, std::fabs(a))                                        \
+  PLAIN(Sign, "sign", 1, sign_of(a))                                        \
+  PLAIN(Floor, "floor", 1, std::floor(a))                                   \
+  /* functions of two arguments */                                          \
+  PLAIN(Atan2, "atan2", 2, std::atan2(a, b))                                \
+  PLAIN(Min, "min", 2, std::fmin(a, b))                                     \
+  PLAIN(Max, "max", 2, std::fmax(a, b))                                     \
+  PLAIN(Mod, "mod", 2, mod_of(a, b))                                        \
+  /* relations and logic: 1 for true, 0 for false; any non-zero is true */  \
+  PLAIN(Lt, "lt", 2, truth(a < b))                                          \
+  PLAIN(Le, "le", 2, truth(a <= b))                                         \
+  PLAIN(Gt, "gt", 2, truth(a > b))                                          \
+  PLAIN(Ge, "ge", 2, truth(a >= b))                                         \
+  PLAIN(Eq, "eq", 2, truth(a == b))                                         \
+  PLAIN(Ne, "ne", 2, truth(a != b))                                         \
+  PLAIN(And, "and", 2, truth(a != 0 && b != 0))                             \
+  PLAIN(Or, "or", 2, truth(a != 0 || b != 0))                               \
+  PLAIN(Not, "not", 1, truth(a == 0))                                       \
+  PLAIN(Select, "select", 3, a != 0 ? b : c)                                \
+  /* dst = sin(a) and slot c = cos(a): one call where a tape needs both */  \
+  SPECIAL(SinCos, "sincos", 1)                                              \
+  /* fused pairs, with the two roundings of the unfused pair */             \
+  PLAIN(MulAdd, "muladd", 3, a * b + c)                                     \
+  PLAIN(MulSub, "mulsub", 3, a * b - c)                                     \
+  PLAIN(SubMul, "submul", 3, c - a * b)                                     \
+  /* locked: the mode index is in the instruction's c */                    \
+  LOCKED(LtM, "lt.m", 2, Lt, 1, truth(a < b), m)                            \
+  LOCKED(LeM, "le.m", 2, Le, 1, truth(a <= b), m)                           \
+  LOCKED(GtM, "gt.m", 2, Gt, 1, truth(a > b), m)                            \
+  LOCKED(GeM, "ge.m", 2, Ge, 1, truth(a >= b), m)                           \
+  LOCKED(EqM, "eq.m", 2, Eq, 1, truth(a == b), m)                           \
+  LOCKED(NeM, "ne.m", 2, Ne, 1, truth(a != b), m)                           \
+  LOCKED(AbsM, "abs.m", 1, Abs, 1, truth(a >= 0), m != 0 ? a : -a)          \
+  /* a sign locked at 0 (its operand started exactly at zero) follows the   \
+     operand until the first crossing locks it */                           \
+  LOCKED(SignM, "sign.m", 1, Sign, 1, sign_of(a), m != 0 ? m : sign_of(a))  \
+  LOCKED(MinM, "min.m", 2, Min, 1, truth(a <= b), m != 0 ? a : b)           \
+  LOCKED(MaxM, "max.m", 2, Max, 1, truth(a >= b), m != 0 ? a : b)           \
+  LOCKED(FloorM, "floor.m", 1, Floor, 2, std::floor(a), m)                  \
+  /* run native block call c (Tape::calls) */                               \
+  SPECIAL(Call, "call", 0)
