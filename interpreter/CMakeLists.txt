@@ -3,8 +3,8 @@
 # draws the map.
 set(I interpreter)
 
-# Messages: suggestions for misspelt names, lists.
-clyde_room(clyde_text ${I}/text SOURCES text/suggest.cpp)
+# Messages: suggestions for misspelt names, lists, numbers as text.
+clyde_room(clyde_text ${I}/text SOURCES text/suggest.cpp text/number_format.cpp)
 
 # The native-block interface: all that blocks/ may see of the interpreter.
 clyde_room(clyde_system ${I}/system SOURCES system/block.cpp)
@@ -33,7 +33,7 @@ clyde_room(clyde_solvers ${I}/solvers
 
 # A model run over time: the simulator, discrete events, results.
 clyde_room(clyde_run ${I}/run SOURCES run/simulator.cpp run/results.cpp
-           PUBLIC clyde_compile clyde_solvers clyde_lang)
+           PUBLIC clyde_compile clyde_solvers clyde_lang clyde_text)
 
 # Analysis of results and models (frequency now; linearisation later).
 clyde_room(clyde_analysis ${I}/analysis SOURCES analysis/frequency.cpp PRIVATE Eigen3::Eigen)
@@ -43,7 +43,7 @@ clyde_room(clyde_os ${I}/os SOURCES os/child_process.cpp os/temp_file.cpp)
 
 # Figures and gnuplot.
 clyde_room(clyde_plot ${I}/plot SOURCES plot/gnuplot.cpp plot/gnuplot_script.cpp plot/plot_state.cpp
-           PUBLIC clyde_run PRIVATE clyde_os)
+           PUBLIC clyde_run PRIVATE clyde_os clyde_text)
 
 # `help` prints docs/commands.md's sections: the file is compiled in.
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/commands.md)

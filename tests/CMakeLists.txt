@@ -24,6 +24,7 @@ endfunction()
 
 # The tests mirror the rooms of the code (docs/architecture.md).
 clyde_test_folder(lang lang clyde_lang)
+clyde_test_folder(text interpreter/text clyde_text)
 clyde_test_folder(system interpreter/system clyde_session)
 clyde_test_folder(check interpreter/check clyde_session)
 clyde_test_folder(compile interpreter/compile clyde_session)

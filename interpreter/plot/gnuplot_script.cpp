@@ -3,9 +3,10 @@
 // written as plain numbers, for files the script names.
 #include "interpreter/plot/gnuplot_script.hpp"
 
+#include "interpreter/text/number_format.hpp"
+
 #include <algorithm>
 #include <cctype>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -71,12 +72,10 @@ std::string printable(std::string_view text) {
 
 std::string label(std::string_view text) { return gnuplot_quote(printable(text)); }
 
-// Shortest text that reads back as the same double; locale-independent.
+// Shortest text that reads back as the same double.
 std::string number(double x) {
   if (!std::isfinite(x)) return "NaN";  // gnuplot skips the point
-  char buf[32];
-  auto r = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, r.ptr);
+  return format_number(x);
 }
 
 // ---- colours -----------------------------------------------------------

@@ -1,8 +1,6 @@
 #include "interpreter/run/results.hpp"
 
-#include <charconv>
-#include <cmath>
-
+#include "interpreter/text/number_format.hpp"
 #include "lang/ast.hpp"
 
 namespace clyde::interp {
@@ -16,15 +14,6 @@ int Results::column_of(std::string_view name) const {
 
 namespace {
 
-// Full precision, locale-independent ("%.17g" semantics via to_chars).
-std::string full_precision(double x) {
-  if (std::isnan(x)) return "nan";
-  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-  char buf[64];
-  auto r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::general, 17);
-  return std::string(buf, r.ptr);
-}
-
 template <typename Row>
 void write_rows(std::ostream& out, const Results& r, const std::vector<int>& columns,
                 char sep, Row&& header) {
@@ -34,10 +23,10 @@ void write_rows(std::ostream& out, const Results& r, const std::vector<int>& col
   header(cols);
   std::string line;
   for (size_t row = 0; row < r.rows(); ++row) {
-    line = full_precision(r.time[row]);
+    line = format_full(r.time[row]);
     for (int c : cols) {
       line += sep;
-      line += full_precision(r.at(row, static_cast<size_t>(c)));
+      line += format_full(r.at(row, static_cast<size_t>(c)));
     }
     line += '\n';
     out << line;
@@ -60,14 +49,6 @@ void write_simnon(std::ostream& out, const Results& r, const std::vector<int>& c
     for (int c : cols) out << ' ' << r.names[static_cast<size_t>(c)];
     out << '\n';
   });
-}
-
-std::string format_number(double x) {
-  if (std::isnan(x)) return "nan";
-  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-  char buf[64];
-  auto r = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, r.ptr);
 }
 
 }  // namespace clyde::interp

@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "interpreter/solvers/integrator.hpp"
+// format_number, which the users of results print them with.
+#include "interpreter/text/number_format.hpp"
 #include "lang/diagnostics.hpp"
 
 namespace clyde::interp {
@@ -48,8 +50,5 @@ struct Results {
 void write_csv(std::ostream& out, const Results& r, const std::vector<int>& columns);
 // SIMNON's layout: a line `" t x y` then whitespace-separated numbers.
 void write_simnon(std::ostream& out, const Results& r, const std::vector<int>& columns);
-
-// Shortest decimal text that reads back to the same double ("0.1", "1e-08").
-std::string format_number(double x);
 
 }  // namespace clyde::interp

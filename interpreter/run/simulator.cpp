@@ -1,24 +1,19 @@
 #include "interpreter/run/simulator.hpp"
 
 #include "interpreter/run/model_ode.hpp"
+#include "interpreter/text/number_format.hpp"
 
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <sstream>
 
 namespace clyde::interp {
 namespace {
 
 constexpr int kMaxModeIterations = 32;
 
-std::string number(double x) {
-  if (std::isnan(x)) return "nan";
-  std::ostringstream s;
-  s.precision(10);
-  s << x;
-  return s.str();
-}
+// Ten digits: enough to tell times and values apart in a message.
+std::string number(double x) { return format_number(x, 10); }
 
 class Run {
  public:
