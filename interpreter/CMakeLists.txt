@@ -15,7 +15,7 @@ clyde_room(clyde_ops ${I}/ops SOURCES ops/ops.cpp ops/builtins.cpp ops/const_eva
            PUBLIC clyde_lang)
 
 # Parsed systems -> checked systems: names, roles, sections, loops within a system.
-clyde_room(clyde_check ${I}/check SOURCES check/checked_system.cpp
+clyde_room(clyde_check ${I}/check SOURCES check/variable_role.cpp check/checked_system.cpp
            PUBLIC clyde_lang clyde_ops clyde_system PRIVATE clyde_text)
 
 # Checked systems -> one model: wiring, global sorting, tapes.

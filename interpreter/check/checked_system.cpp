@@ -6,18 +6,6 @@
 
 namespace clyde::interp {
 
-std::string_view kind_name(VarKind k) {
-  switch (k) {
-    case VarKind::Input: return "input";
-    case VarKind::State: return "state";
-    case VarKind::DiscreteState: return "discrete state";
-    case VarKind::Parameter: return "parameter";
-    case VarKind::Time: return "time variable";
-    case VarKind::Computed: return "computed variable";
-  }
-  return "variable";
-}
-
 int CheckedSystem::find(std::string_view k) const {
   auto it = index.find(std::string(k));
   return it == index.end() ? -1 : it->second;
@@ -181,7 +169,7 @@ class Checker {
     switch (d.kind) {
       case ast::DeclKind::Output: {
         if (existing < 0) {
-          sys().vars[add_var(n, VarKind::Computed)].output = true;
+          sys().vars[add_var(n, VarKind::Auxiliary)].output = true;
         } else {
           Variable& v = sys().vars[existing];
           if (v.output) return twice("OUTPUT");
@@ -207,8 +195,7 @@ class Checker {
         if (existing >= 0) {
           Variable& v = sys().vars[existing];
           // OUTPUT x may name a state declared later; anything else clashes.
-          const bool output_only = v.output && v.kind == VarKind::Computed && !v.derivative &&
-                                   !v.next_value && !v.sample_time;
+          const bool output_only = v.output && v.kind == VarKind::Auxiliary;
           if (output_only && k != VarKind::Input && k != VarKind::Time) {
             v.kind = k;
           } else if (output_only) {
@@ -240,19 +227,18 @@ class Checker {
       case ast::DeclKind::Tsamp: {
         int i = existing;
         if (i >= 0) {
-          Variable& v = sys().vars[i];
-          const bool output_only = v.output && v.kind == VarKind::Computed && !v.derivative &&
-                                   !v.next_value && !v.sample_time;
+          const Variable& v = sys().vars[i];
+          const bool output_only = v.output && v.kind == VarKind::Auxiliary;
           if (!output_only) return twice(decl_keyword(d.kind));
         } else {
-          i = add_var(n, VarKind::Computed);
+          i = add_var(n, VarKind::Auxiliary);
         }
         Variable& v = sys().vars[i];
         if (d.kind == ast::DeclKind::Der) {
-          v.derivative = true;
+          v.kind = VarKind::Derivative;
           ders_.push_back({i, n.offset});
         } else if (d.kind == ast::DeclKind::New) {
-          v.next_value = true;
+          v.kind = VarKind::NextValue;
           ders_.push_back({i, n.offset});
         } else {
           if (sys().tsamp_var >= 0) {
@@ -261,7 +247,7 @@ class Checker {
                   n.length());
             return;
           }
-          v.sample_time = true;
+          v.kind = VarKind::SampleTime;
           sys().tsamp_var = i;
         }
         return;
@@ -317,11 +303,11 @@ class Checker {
                 def.name.length());
           continue;
         }
-        if (v.kind == VarKind::Computed) {
-          const char* what = v.derivative    ? "a derivative"
-                             : v.next_value  ? "a NEW value"
-                             : v.sample_time ? "the sample time"
-                                             : "an output";
+        if (v.computed()) {
+          const char* what = v.kind == VarKind::Derivative   ? "a derivative"
+                             : v.kind == VarKind::NextValue  ? "a NEW value"
+                             : v.kind == VarKind::SampleTime ? "the sample time"
+                                                             : "an output";
           error(def.name.offset, "'" + v.name + "' is " + what +
                                      ", computed by the system; it cannot be given a value",
                 def.name.length());
@@ -368,7 +354,7 @@ class Checker {
       if (reserved(n)) continue;
       int i = sys().find(n.key);
       if (i < 0) {
-        i = add_var(n, VarKind::Computed);
+        i = add_var(n, VarKind::Auxiliary);
       } else {
         Variable& v = sys().vars[i];
         switch (v.kind) {
@@ -397,7 +383,10 @@ class Checker {
                                 line_of(v.value_offset) + ") and cannot also be assigned",
                   n.length());
             continue;
-          case VarKind::Computed:
+          case VarKind::Derivative:
+          case VarKind::NextValue:
+          case VarKind::SampleTime:
+          case VarKind::Auxiliary:
             if (v.definition) {
               error(n.offset, "'" + v.name + "' is assigned twice (first at " +
                                   line_of(v.definition->offset) + ")",
@@ -421,19 +410,19 @@ class Checker {
                   "declare 'TSAMP ts' and assign the next sampling time, e.g. 'ts = t + h'");
     }
     for (const Variable& v : sys().vars) {
-      if (v.kind != VarKind::Computed || v.definition) continue;
+      if (!v.computed() || v.definition) continue;
       const uint32_t len = static_cast<uint32_t>(v.name.size());
-      if (v.derivative) {
+      if (v.kind == VarKind::Derivative) {
         error(v.offset, "the derivative '" + v.name + "'" +
                             (v.paired >= 0 ? " of state '" + sys().vars[v.paired].name + "'" : std::string()) +
                             " is never assigned",
               len);
-      } else if (v.next_value) {
+      } else if (v.kind == VarKind::NextValue) {
         error(v.offset, "the NEW value '" + v.name + "'" +
                             (v.paired >= 0 ? " of state '" + sys().vars[v.paired].name + "'" : std::string()) +
                             " is never assigned",
               len);
-      } else if (v.sample_time) {
+      } else if (v.kind == VarKind::SampleTime) {
         error(v.offset, "the sample time '" + v.name + "' is never assigned (e.g. '" + v.name +
                             " = t + h')",
               len);
@@ -478,9 +467,8 @@ class Checker {
     }
     if (a.section == ast::Section::Initial) {
       const Variable& v = sys().vars[i];
-      const bool ok = v.kind == VarKind::Parameter || v.kind == VarKind::State ||
-                      v.kind == VarKind::DiscreteState || v.kind == VarKind::Time ||
-                      (v.kind == VarKind::Computed && v.definition &&
+      const bool ok = v.kind == VarKind::Parameter || v.is_state() || v.kind == VarKind::Time ||
+                      (v.computed() && v.definition &&
                        v.definition->section == ast::Section::Initial);
       if (!ok)
         error(r.name.offset, "INITIAL statements run once before the simulation and cannot use '" +
@@ -541,14 +529,16 @@ CheckedSystemPtr block_system(std::shared_ptr<Block> block, std::string name,
     v.name = bv.name;
     v.key = ast::lower(bv.name);
     v.paired = bv.paired;
-    v.output = bv.output;
+    // A block's Output is an auxiliary that is an output; its states say
+    // themselves whether they are outputs too.
+    v.output = bv.output || bv.kind == BlockVarKind::Output;
     switch (bv.kind) {
       case BlockVarKind::Input: v.kind = VarKind::Input; break;
-      case BlockVarKind::Output: v.kind = VarKind::Computed; v.output = true; break;
+      case BlockVarKind::Output: v.kind = VarKind::Auxiliary; break;
       case BlockVarKind::State: v.kind = VarKind::State; break;
-      case BlockVarKind::Derivative: v.kind = VarKind::Computed; v.derivative = true; break;
+      case BlockVarKind::Derivative: v.kind = VarKind::Derivative; break;
       case BlockVarKind::Parameter: v.kind = VarKind::Parameter; break;
-      case BlockVarKind::Auxiliary: v.kind = VarKind::Computed; break;
+      case BlockVarKind::Auxiliary: v.kind = VarKind::Auxiliary; break;
       case BlockVarKind::Time: v.kind = VarKind::Time; break;
     }
     if (bv.has_value || bv.kind == BlockVarKind::Parameter || bv.kind == BlockVarKind::State)

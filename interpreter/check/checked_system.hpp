@@ -11,36 +11,26 @@
 #include <unordered_map>
 #include <vector>
 
+#include "interpreter/check/variable_role.hpp"
 #include "interpreter/system/block.hpp"
 #include "lang/ast.hpp"
 #include "lang/diagnostics.hpp"
 
 namespace clyde::interp {
 
-enum class VarKind {
-  Input,          // set from outside (a connecting system), or its default
-  State,          // continuous state; its derivative is `paired`
-  DiscreteState,  // discrete state; its NEW value is `paired`
-  Parameter,      // `name: value` for a name nothing assigns
-  Time,           // the TIME variable
-  Computed,       // assigned by a statement (auxiliary, output, DER, NEW, TSAMP)
-};
-
-std::string_view kind_name(VarKind k);
-
 struct Variable {
   std::string name;  // as first written
   std::string key;   // lower case
-  VarKind kind = VarKind::Computed;
+  VarKind kind = VarKind::Auxiliary;
+  bool output = false;  // named in OUTPUT (or a block's output)
   uint32_t offset = 0;  // first mention
-  bool output = false;
-  bool derivative = false;   // named in DER
-  bool next_value = false;   // named in NEW
-  bool sample_time = false;  // named in TSAMP
-  int paired = -1;           // State <-> DER / DiscreteState <-> NEW
+  int paired = -1;      // State <-> Derivative / DiscreteState <-> NextValue
   std::optional<double> value;  // default or initial value
   uint32_t value_offset = 0;
-  const ast::Assignment* definition = nullptr;  // Computed only
+  const ast::Assignment* definition = nullptr;  // computed variables only
+
+  bool is_state() const { return interp::is_state(kind); }
+  bool computed() const { return is_computed(kind); }
 };
 
 struct CheckedSystem {

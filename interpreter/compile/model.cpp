@@ -161,7 +161,6 @@ class ModelBuilder {
         mv.kind = var.kind;
         mv.output = var.output;
         mv.default_value = var.value.value_or(0.0);
-        mv.parameter = var.kind == VarKind::Parameter;
         if (var.kind == VarKind::Time) {
           if (!have_time) {
             m_->time_slot_ = slots_.add(0.0, Variability::Dynamic);
@@ -359,9 +358,7 @@ class ModelBuilder {
       const CheckedSystem& cs = sys(mv.system);
       const Variable& var = cs.vars[mv.var];
       if (var.value) {
-        // An input nothing connects keeps its default and behaves as a
-        // parameter, so a system can be tried on its own.
-        mv.parameter = true;
+        // A free input (ModelVariable::free_input) is fixed for a run.
         slots_.variability(mv.slot) = Variability::Run;
         continue;
       }

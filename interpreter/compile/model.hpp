@@ -15,18 +15,26 @@
 
 namespace clyde::interp {
 
-// A named variable of some system, as the commands see it.
+// A named variable of some system, as the commands see it: its role in its
+// system (check/variable_role.hpp) and the one fact the model adds, whether
+// a connecting system feeds it.
 struct ModelVariable {
   std::string name;  // as written
   std::string key;
   int system = -1;   // index into Model::systems()
   int var = -1;      // index into that system's variables
   uint32_t slot = 0;
-  VarKind kind = VarKind::Computed;
+  VarKind kind = VarKind::Auxiliary;
   bool output = false;
-  bool parameter = false;  // `par` may set it (parameters, unconnected inputs)
   bool connected = false;  // an input assigned by a connecting system
   double default_value = 0;
+
+  bool is_state() const { return interp::is_state(kind); }
+  // An input nothing connects: it keeps its default and behaves as a
+  // parameter, so a system can be tried on its own.
+  bool free_input() const { return kind == VarKind::Input && !connected; }
+  // `par` may set it: parameters and free inputs, fixed for a run.
+  bool settable_by_par() const { return kind == VarKind::Parameter || free_input(); }
 };
 
 // An assignment of some system, or a unit of work of a native block, in the

@@ -350,7 +350,7 @@ class Run {
 void set_parameters(const Model& m, RunState& st, const Overrides& parameters) {
   for (size_t i = 0; i < m.variables().size(); ++i) {
     const ModelVariable& v = m.variables()[i];
-    if (!v.parameter) continue;
+    if (!v.settable_by_par()) continue;
     auto it = parameters.find(static_cast<int>(i));
     st.slots[v.slot] = it != parameters.end() ? it->second : v.default_value;
   }

@@ -430,9 +430,9 @@ void CommandRunner::show_value(int v) {
   const Model& m = model();
   const ModelVariable& mv = m.variables()[v];
   double value = mv.default_value;
-  auto& overrides = mv.parameter ? s_.parameters_ : s_.initial_values_;
+  auto& overrides = mv.settable_by_par() ? s_.parameters_ : s_.initial_values_;
   if (auto it = overrides.find(v); it != overrides.end()) value = it->second;
-  if (!mv.parameter && s_.run_state_.valid && mv.kind != VarKind::State &&
+  if (!mv.settable_by_par() && s_.run_state_.valid && mv.kind != VarKind::State &&
       mv.kind != VarKind::DiscreteState)
     value = s_.run_state_.slots[mv.slot];
   s_.out() << m.display_name(v) << ": " << format_number(value) << '\n';
@@ -444,7 +444,7 @@ void CommandRunner::set_values(bool parameters) {
   if (cmd_.args.empty()) {
     for (size_t v = 0; v < m.variables().size(); ++v) {
       const ModelVariable& mv = m.variables()[v];
-      const bool wanted = parameters ? mv.parameter
+      const bool wanted = parameters ? mv.settable_by_par()
                                      : mv.kind == VarKind::State || mv.kind == VarKind::DiscreteState;
       if (wanted) show_value(static_cast<int>(v));
     }
@@ -460,7 +460,7 @@ void CommandRunner::set_values(bool parameters) {
     const ModelVariable& mv = m.variables()[v];
     const std::string name = m.display_name(v);
     const uint32_t len = std::max<uint32_t>(1, (a.target ? a.target->name.length() : a.end - a.offset));
-    if (parameters && !mv.parameter) {
+    if (parameters && !mv.settable_by_par()) {
       std::string why;
       if (mv.kind == VarKind::State || mv.kind == VarKind::DiscreteState)
         why = "'" + name + "' is a state; set its initial value with 'init " + name + ": ...'";
@@ -474,7 +474,7 @@ void CommandRunner::set_values(bool parameters) {
     }
     if (!parameters && mv.kind != VarKind::State && mv.kind != VarKind::DiscreteState) {
       fail(a.offset, "'" + name + "' is " +
-                         (mv.parameter ? std::string("a parameter; set it with 'par ") + name + ": ...'"
+                         (mv.settable_by_par() ? std::string("a parameter; set it with 'par ") + name + ": ...'"
                                        : std::string("not a state; init sets initial values of states")),
            len);
     }
@@ -501,7 +501,7 @@ std::vector<int> CommandRunner::store_list() {
   if (s_.store_.empty()) {
     for (size_t v = 0; v < m.variables().size(); ++v) {
       const VarKind k = m.variables()[v].kind;
-      if (k != VarKind::Parameter && k != VarKind::Time && !m.variables()[v].parameter)
+      if (k != VarKind::Parameter && k != VarKind::Time && !m.variables()[v].settable_by_par())
         out.push_back(static_cast<int>(v));
     }
     return out;
@@ -704,8 +704,8 @@ void CommandRunner::disp() {
   for (int v : vars) {
     const ModelVariable& mv = m.variables()[v];
     double value = mv.default_value;
-    bool known = mv.parameter || mv.kind == VarKind::State || mv.kind == VarKind::DiscreteState;
-    if (mv.parameter) {
+    bool known = mv.settable_by_par() || mv.kind == VarKind::State || mv.kind == VarKind::DiscreteState;
+    if (mv.settable_by_par()) {
       if (auto it = s_.parameters_.find(v); it != s_.parameters_.end()) value = it->second;
     } else if (s_.run_state_.valid) {
       value = s_.run_state_.slots[mv.slot];
@@ -836,11 +836,11 @@ void CommandRunner::save() {
   for (size_t v = 0; v < m.variables().size(); ++v) {
     const ModelVariable& mv = m.variables()[v];
     const bool state = mv.kind == VarKind::State || mv.kind == VarKind::DiscreteState;
-    if (pass == 0 ? !mv.parameter : !state) continue;
-    const auto& set = mv.parameter ? s_.parameters_ : s_.initial_values_;
+    if (pass == 0 ? !mv.settable_by_par() : !state) continue;
+    const auto& set = mv.settable_by_par() ? s_.parameters_ : s_.initial_values_;
     auto it = set.find(static_cast<int>(v));
     const double value = it != set.end() ? it->second : mv.default_value;
-    text << (mv.parameter ? "par " : "init ") << m.qualified_name(static_cast<int>(v)) << ": "
+    text << (mv.settable_by_par() ? "par " : "init ") << m.qualified_name(static_cast<int>(v)) << ": "
          << format_number(value) << '\n';
   }
   std::error_code ec;

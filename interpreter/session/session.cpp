@@ -222,7 +222,7 @@ std::optional<double> Session::name_value(const ast::Ref& r, const SourcePtr& sr
     if (found.size() == 1) {
       const int v = found[0];
       const ModelVariable& mv = model_->variables()[v];
-      if (mv.parameter) {
+      if (mv.settable_by_par()) {
         auto it = parameters_.find(v);
         return it != parameters_.end() ? it->second : mv.default_value;
       }
