@@ -21,6 +21,9 @@ clyde_room(clyde_check ${I}/check SOURCES check/variable_role.cpp check/checked_
 # Checked systems -> one model: wiring, global sorting, tapes.
 clyde_room(clyde_compile ${I}/compile
            SOURCES compile/tape.cpp compile/compiler.cpp compile/sorter.cpp compile/model.cpp
+                   compile/model_builder.cpp compile/slots.cpp compile/statements.cpp
+                   compile/wiring.cpp compile/inputs.cpp compile/schedule.cpp
+                   compile/rhs_marking.cpp compile/tapes.cpp compile/model_io.cpp
            PUBLIC clyde_check clyde_ops clyde_system PRIVATE clyde_text)
 
 # ODE solvers behind one interface: SUNDIALS (CVODE, ARKODE), fixed-step RK.

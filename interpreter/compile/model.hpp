@@ -71,6 +71,17 @@ struct EventSegment {
   Tape tape;
 };
 
+// The model seen from outside as one system x' = f(x, u), y = g(x, u): what
+// an analysis between chosen inputs and outputs (linearisation's A, B, C, D)
+// starts from. Indices into Model::variables().
+struct ModelIo {
+  std::vector<int> states;   // continuous states, in the order of the state vector
+  // Free inputs: the inputs nothing connects and the parameters, which a
+  // run holds fixed (settable_by_par) and an analysis may vary as inputs.
+  std::vector<int> inputs;
+  std::vector<int> outputs;  // the OUTPUT variables of every system
+};
+
 class Model {
  public:
   static std::shared_ptr<const Model> assemble(std::vector<CheckedSystemPtr> systems,
@@ -104,6 +115,9 @@ class Model {
   const std::vector<DiscreteSystem>& discrete() const { return discrete_; }
   // Discrete state variables (for initial values).
   const std::vector<int>& discrete_state_variables() const { return discrete_vars_; }
+
+  // States, free inputs and outputs (ModelIo).
+  const ModelIo& io() const { return io_; }
 
   const std::vector<BlockInstance>& blocks() const { return blocks_; }
   const std::vector<BlockCall>& calls() const { return calls_; }
@@ -140,6 +154,7 @@ class Model {
   std::vector<int> state_vars_, discrete_vars_;
   std::vector<uint32_t> state_slots_, derivative_slots_;
   std::vector<DiscreteSystem> discrete_;
+  ModelIo io_;
   Tape per_run_, rhs_, rest_;
   std::vector<EventSegment> events_;
   std::vector<Mode> modes_;

@@ -1,0 +1,45 @@
+#include "interpreter/compile/model_builder.hpp"
+
+#include "interpreter/compile/rhs_marking.hpp"
+#include "interpreter/compile/schedule.hpp"
+
+namespace clyde::interp {
+
+ModelBuilder::ModelBuilder(std::vector<CheckedSystemPtr> systems, Diagnostics& diags)
+    : diags_(diags) {
+  m_ = std::make_shared<Model>();
+  m_->systems_ = std::move(systems);
+}
+
+std::shared_ptr<const Model> ModelBuilder::build() {
+  const size_t before = diags_.size();
+  unique_system_names();
+  if (diags_.size() != before) return nullptr;
+  allocate_variables();
+  collect_statements();
+  unconnected_inputs();
+  resolve_reads();
+  if (diags_.size() != before) return nullptr;
+  std::optional<Schedule> order = schedule(*m_, reads_, diags_);
+  if (!order) return nullptr;
+  initial_order_ = std::move(order->initial);
+  m_->order_ = std::move(order->dynamic);
+  m_->in_rhs_ = mark_rhs(*m_, reads_);
+  compile_tapes();
+  describe_io();
+  return m_;
+}
+
+std::vector<std::string> ModelBuilder::system_names() const {
+  std::vector<std::string> out;
+  for (const auto& s : m_->systems_) out.push_back(s->name);
+  return out;
+}
+
+std::shared_ptr<const Model> Model::assemble(std::vector<CheckedSystemPtr> systems,
+                                             Diagnostics& diags) {
+  ModelBuilder b(std::move(systems), diags);
+  return b.build();
+}
+
+}  // namespace clyde::interp
