@@ -15,18 +15,26 @@
 
 namespace clyde::interp {
 
-// A named variable of some system, as the commands see it.
+// A named variable of some system, as the commands see it: its role in its
+// system (check/variable_role.hpp) and the one fact the model adds, whether
+// a connecting system feeds it.
 struct ModelVariable {
   std::string name;  // as written
   std::string key;
   int system = -1;   // index into Model::systems()
   int var = -1;      // index into that system's variables
   uint32_t slot = 0;
-  VarKind kind = VarKind::Computed;
+  VarKind kind = VarKind::Auxiliary;
   bool output = false;
-  bool parameter = false;  // `par` may set it (parameters, unconnected inputs)
   bool connected = false;  // an input assigned by a connecting system
   double default_value = 0;
+
+  bool is_state() const { return interp::is_state(kind); }
+  // An input nothing connects: it keeps its default and behaves as a
+  // parameter, so a system can be tried on its own.
+  bool free_input() const { return kind == VarKind::Input && !connected; }
+  // `par` may set it: parameters and free inputs, fixed for a run.
+  bool settable_by_par() const { return kind == VarKind::Parameter || free_input(); }
 };
 
 // An assignment of some system, or a unit of work of a native block, in the
@@ -63,6 +71,17 @@ struct EventSegment {
   Tape tape;
 };
 
+// The model seen from outside as one system x' = f(x, u), y = g(x, u): what
+// an analysis between chosen inputs and outputs (linearisation's A, B, C, D)
+// starts from. Indices into Model::variables().
+struct ModelIo {
+  std::vector<int> states;   // continuous states, in the order of the state vector
+  // Free inputs: the inputs nothing connects and the parameters, which a
+  // run holds fixed (settable_by_par) and an analysis may vary as inputs.
+  std::vector<int> inputs;
+  std::vector<int> outputs;  // the OUTPUT variables of every system
+};
+
 class Model {
  public:
   static std::shared_ptr<const Model> assemble(std::vector<CheckedSystemPtr> systems,
@@ -96,6 +115,9 @@ class Model {
   const std::vector<DiscreteSystem>& discrete() const { return discrete_; }
   // Discrete state variables (for initial values).
   const std::vector<int>& discrete_state_variables() const { return discrete_vars_; }
+
+  // States, free inputs and outputs (ModelIo).
+  const ModelIo& io() const { return io_; }
 
   const std::vector<BlockInstance>& blocks() const { return blocks_; }
   const std::vector<BlockCall>& calls() const { return calls_; }
@@ -132,6 +154,7 @@ class Model {
   std::vector<int> state_vars_, discrete_vars_;
   std::vector<uint32_t> state_slots_, derivative_slots_;
   std::vector<DiscreteSystem> discrete_;
+  ModelIo io_;
   Tape per_run_, rhs_, rest_;
   std::vector<EventSegment> events_;
   std::vector<Mode> modes_;

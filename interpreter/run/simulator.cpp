@@ -1,24 +1,19 @@
 #include "interpreter/run/simulator.hpp"
 
 #include "interpreter/run/model_ode.hpp"
+#include "interpreter/text/number_format.hpp"
 
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <sstream>
 
 namespace clyde::interp {
 namespace {
 
 constexpr int kMaxModeIterations = 32;
 
-std::string number(double x) {
-  if (std::isnan(x)) return "nan";
-  std::ostringstream s;
-  s.precision(10);
-  s << x;
-  return s.str();
-}
+// Ten digits: enough to tell times and values apart in a message.
+std::string number(double x) { return format_number(x, 10); }
 
 class Run {
  public:
@@ -357,7 +352,7 @@ class Run {
 void set_parameters(const Model& m, RunState& st, const Overrides& parameters) {
   for (size_t i = 0; i < m.variables().size(); ++i) {
     const ModelVariable& v = m.variables()[i];
-    if (!v.parameter) continue;
+    if (!v.settable_by_par()) continue;
     auto it = parameters.find(static_cast<int>(i));
     st.slots[v.slot] = it != parameters.end() ? it->second : v.default_value;
   }

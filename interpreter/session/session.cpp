@@ -21,10 +21,6 @@ namespace {
   throw e;
 }
 
-bool is_state(const ModelVariable& mv) {
-  return mv.kind == VarKind::State || mv.kind == VarKind::DiscreteState;
-}
-
 }  // namespace
 
 Session::Session(std::ostream& out, std::ostream& err) : out_(out), err_(err) {}
@@ -65,13 +61,13 @@ void Session::load(std::vector<CheckedSystemPtr> systems, bool keep_settings) {
 // ---- settings --------------------------------------------------------------
 
 void Session::set_parameter(int var, double value) {
-  if (!model_ || !model_->variables()[var].parameter) refuse("not a parameter");
+  if (!model_ || !model_->variables()[var].settable_by_par()) refuse("not a parameter");
   if (!std::isfinite(value)) refuse("the value must be finite");
   parameters_[var] = value;
 }
 
 void Session::set_initial_value(int var, double value) {
-  if (!model_ || !is_state(model_->variables()[var])) refuse("not a state");
+  if (!model_ || !model_->variables()[var].is_state()) refuse("not a state");
   if (!std::isfinite(value)) refuse("the value must be finite");
   initial_values_[var] = value;
 }
@@ -83,16 +79,16 @@ void Session::restore_settings(Overrides parameters, Overrides initial_values) {
 
 double Session::setting(int var) const {
   const ModelVariable& mv = model_->variables()[var];
-  const Overrides& set = mv.parameter ? parameters_ : initial_values_;
+  const Overrides& set = mv.settable_by_par() ? parameters_ : initial_values_;
   auto it = set.find(var);
   return it != set.end() ? it->second : mv.default_value;
 }
 
 std::optional<double> Session::current_value(int var) const {
   const ModelVariable& mv = model_->variables()[var];
-  if (mv.parameter) return setting(var);
+  if (mv.settable_by_par()) return setting(var);
   if (run_state_.valid) return mv.kind == VarKind::Time ? run_state_.t : run_state_.slots[mv.slot];
-  if (is_state(mv)) return setting(var);
+  if (mv.is_state()) return setting(var);
   return std::nullopt;
 }
 

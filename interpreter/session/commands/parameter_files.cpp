@@ -24,8 +24,8 @@ void CommandRunner::save() {
   for (size_t v = 0; v < m.variables().size(); ++v) {
     const ModelVariable& mv = m.variables()[v];
     const bool state = mv.kind == VarKind::State || mv.kind == VarKind::DiscreteState;
-    if (pass == 0 ? !mv.parameter : !state) continue;
-    text << (mv.parameter ? "par " : "init ") << m.qualified_name(static_cast<int>(v)) << ": "
+    if (pass == 0 ? !mv.settable_by_par() : !state) continue;
+    text << (mv.settable_by_par() ? "par " : "init ") << m.qualified_name(static_cast<int>(v)) << ": "
          << format_number(s_.setting(static_cast<int>(v))) << '\n';
   }
   std::error_code ec;

@@ -16,7 +16,7 @@ void CommandRunner::set_values(bool parameters) {
   if (cmd_.args.empty()) {
     for (size_t v = 0; v < m.variables().size(); ++v) {
       const ModelVariable& mv = m.variables()[v];
-      const bool wanted = parameters ? mv.parameter
+      const bool wanted = parameters ? mv.settable_by_par()
                                      : mv.kind == VarKind::State || mv.kind == VarKind::DiscreteState;
       if (wanted) show_value(static_cast<int>(v));
     }
@@ -32,7 +32,7 @@ void CommandRunner::set_values(bool parameters) {
     const ModelVariable& mv = m.variables()[v];
     const std::string name = m.display_name(v);
     const uint32_t len = std::max<uint32_t>(1, (a.target ? a.target->name.length() : a.end - a.offset));
-    if (parameters && !mv.parameter) {
+    if (parameters && !mv.settable_by_par()) {
       std::string why;
       if (mv.kind == VarKind::State || mv.kind == VarKind::DiscreteState)
         why = "'" + name + "' is a state; set its initial value with 'init " + name + ": ...'";
@@ -46,7 +46,7 @@ void CommandRunner::set_values(bool parameters) {
     }
     if (!parameters && mv.kind != VarKind::State && mv.kind != VarKind::DiscreteState) {
       fail(a.offset, "'" + name + "' is " +
-                         (mv.parameter ? std::string("a parameter; set it with 'par ") + name + ": ...'"
+                         (mv.settable_by_par() ? std::string("a parameter; set it with 'par ") + name + ": ...'"
                                        : std::string("not a state; init sets initial values of states")),
            len);
     }
@@ -78,7 +78,7 @@ std::vector<int> CommandRunner::store_list() {
   if (s_.store_names().empty()) {
     for (size_t v = 0; v < m.variables().size(); ++v) {
       const VarKind k = m.variables()[v].kind;
-      if (k != VarKind::Parameter && k != VarKind::Time && !m.variables()[v].parameter)
+      if (k != VarKind::Parameter && k != VarKind::Time && !m.variables()[v].settable_by_par())
         out.push_back(static_cast<int>(v));
     }
     return out;
