@@ -8,4 +8,5 @@ clyde_room(clyde_blocks_arm blocks/arm
 # registration; they see only the interpreter's block interface.
 clyde_room(clyde_blocks blocks
   SOURCES arm_block.cpp mq3_block.cpp spring_beam.cpp import_block.cpp registry.cpp
-  PUBLIC clyde_blocks_arm clyde_system PRIVATE clyde_lang)
+  PUBLIC clyde_blocks_arm clyde_system)
+

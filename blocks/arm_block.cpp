@@ -7,9 +7,6 @@
 
 namespace clyde::blocks {
 
-using interp::BlockVarKind;
-using interp::BlockVariable;
-
 namespace {
 
 constexpr double kG = 9.8;
@@ -29,71 +26,74 @@ ArmBlock::ArmBlock(arm::Chain chain, bool with_mq, bool joint_parameters)
     : chain_(chain), ws_(chain_), table_(std::move(chain)), joint_parameters_(joint_parameters),
       with_mq_(with_mq) {
   const int n = chain_.joints();
-  auto param = [&](std::string name, double v, std::string unit, std::string doc) {
-    return add({std::move(name), BlockVarKind::Parameter, v, true, std::move(unit), std::move(doc),
-                -1, false});
-  };
-  auto output = [&](std::string name, std::string unit, std::string doc) {
-    return add({std::move(name), BlockVarKind::Output, 0, false, std::move(unit), std::move(doc),
-                -1, false});
-  };
   for (int i = 0; i < n; ++i) {
     const arm::Link& l = chain_.links[i];
     const bool rev = l.joint == arm::Link::Joint::Revolute;
     const std::string k = std::to_string(i + 1);
     const std::string pos = rev ? "rad" : "m";
     Joint j;
-    j.tau = add({"tau" + k, BlockVarKind::Input, 0, true, rev ? "N m" : "N",
-                 "torque (force) driving joint " + k, -1, false});
-    j.q = add_state("q" + k, 0, pos, "position of joint " + k, "dq" + k);
-    j.dq = variables()[j.q].paired;
-    j.qd = add_state("qd" + k, 0, pos + "/s", "velocity of joint " + k, "dqd" + k);
-    j.dqd = variables()[j.qd].paired;
-    j.qdd = output("qdd" + k, pos + "/s^2", "acceleration of joint " + k);
+    j.tau = declare_input({.name = "tau" + k, .unit = rev ? "N m" : "N", .value = 0,
+                           .doc = "torque (force) driving joint " + k});
+    j.q = declare_state({.name = "q" + k, .unit = pos, .doc = "position of joint " + k,
+                         .derivative = "dq" + k});
+    j.dq = derivative_of(j.q);
+    j.qd = declare_state({.name = "qd" + k, .unit = pos + "/s", .doc = "velocity of joint " + k,
+                          .derivative = "dqd" + k});
+    j.dqd = derivative_of(j.qd);
+    // Every torque moves every joint (M^-1 couples them): qdd depends on all inputs.
+    j.qdd = declare_output({.name = "qdd" + k, .unit = pos + "/s^2",
+                            .doc = "acceleration of joint " + k});
     if (joint_parameters_) {
-      j.mass = param("m" + k, l.mass, "kg", "mass of link " + k + " (its inertia scales with it)");
-      j.friction = param("b" + k, l.friction, rev ? "N m s" : "N s", "viscous friction of joint " + k);
-      j.spring = param("k" + k, l.spring, rev ? "N m" : "N/m", "spring of joint " + k);
-      j.rest = param("r" + k, l.rest, pos, "rest position of joint " + k + "'s spring");
-      j.damper = param("c" + k, l.damper, rev ? "N m s" : "N s", "damper of joint " + k + "'s spring");
+      // The joint terms may not be negative (arm::check_link says so of a table's).
+      j.mass = declare_parameter({.name = "m" + k, .unit = "kg", .value = l.mass, .min = 0,
+                                  .doc = "mass of link " + k + " (its inertia scales with it)"});
+      j.friction = declare_parameter({.name = "b" + k, .unit = rev ? "N m s" : "N s",
+                                      .value = l.friction, .min = 0,
+                                      .doc = "viscous friction of joint " + k});
+      j.spring = declare_parameter({.name = "k" + k, .unit = rev ? "N m/rad" : "N/m",
+                                    .value = l.spring, .min = 0, .doc = "spring of joint " + k});
+      j.rest = declare_parameter({.name = "r" + k, .unit = pos, .value = l.rest,
+                                  .doc = "rest position of joint " + k + "'s spring"});
+      j.damper = declare_parameter({.name = "c" + k, .unit = rev ? "N m s" : "N s",
+                                    .value = l.damper, .min = 0,
+                                    .doc = "damper of joint " + k + "'s spring"});
     }
     joints_.push_back(j);
   }
   if (joint_parameters_) {
-    gx_ = param("gx", chain_.gravity.x(), "m/s^2", "gravity, base x");
-    gy_ = param("gy", chain_.gravity.y(), "m/s^2", "gravity, base y");
-    gz_ = param("gz", chain_.gravity.z(), "m/s^2", "gravity, base z");
-    end_mass_ = param("me", chain_.end_mass, "kg", "point mass at the end point");
+    gx_ = declare_parameter({.name = "gx", .unit = "m/s^2", .value = chain_.gravity.x(),
+                             .doc = "gravity, base x"});
+    gy_ = declare_parameter({.name = "gy", .unit = "m/s^2", .value = chain_.gravity.y(),
+                             .doc = "gravity, base y"});
+    gz_ = declare_parameter({.name = "gz", .unit = "m/s^2", .value = chain_.gravity.z(),
+                             .doc = "gravity, base z"});
+    end_mass_ = declare_parameter({.name = "me", .unit = "kg", .value = chain_.end_mass, .min = 0,
+                                   .doc = "point mass at the end point"});
   }
-  ex_ = output("ex", "m", "end point, base x");
-  ey_ = output("ey", "m", "end point, base y");
-  ez_ = output("ez", "m", "end point, base z");
+  // The end point follows from the positions alone: no feedthrough, so it
+  // may feed a controller whose torques drive the arm.
+  for (const char* axis : {"x", "y", "z"})
+    end_.push_back(declare_output({.name = std::string("e") + axis, .unit = "m",
+                                   .doc = std::string("end point, base ") + axis,
+                                   .depends_on = interp::no_inputs()}));
   if (with_mq_) {
     for (int i = 0; i < n; ++i)
       for (int c = 0; c < n; ++c)
-        m_.push_back(add({"M_" + std::to_string(i + 1) + "_" + std::to_string(c + 1),
-                          BlockVarKind::Auxiliary, 0, false, "", "mass matrix entry (eq. 2-14)", -1,
-                          false}));
+        m_.push_back(declare_auxiliary({.name = "M_" + std::to_string(i + 1) + "_" + std::to_string(c + 1),
+                                        .doc = "mass matrix entry (eq. 2-14)"}));
     for (int i = 0; i < n; ++i)
       // Q_i, not Qi: names are case-insensitive and qi is joint i's position.
-      q_bias_.push_back(add({"Q_" + std::to_string(i + 1), BlockVarKind::Auxiliary, 0, false, "",
-                             "centrifugal, Coriolis, gravity and joint terms (eq. 2-14)", -1, false}));
+      q_bias_.push_back(declare_auxiliary(
+          {.name = "Q_" + std::to_string(i + 1),
+           .doc = "centrifugal, Coriolis, gravity and joint terms (eq. 2-14)"}));
   }
 
-  // Unit 0: the end point, from the positions alone (no feedthrough).
-  std::vector<int> reads, writes = {ex_, ey_, ez_};
-  for (const Joint& j : joints_) reads.push_back(j.q);
-  add_unit(reads, writes);
-  // Unit 1: accelerations, from the torques too.
-  reads.clear();
-  writes.clear();
-  for (const Joint& j : joints_) {
-    reads.insert(reads.end(), {j.q, j.qd, j.tau});
-    writes.insert(writes.end(), {j.qdd, j.dq, j.dqd});
-  }
-  writes.insert(writes.end(), m_.begin(), m_.end());
-  writes.insert(writes.end(), q_bias_.begin(), q_bias_.end());
-  add_unit(reads, writes);
+  end_unit_ = declare_unit(end_);
+  std::vector<int> dynamics;
+  for (const Joint& j : joints_) dynamics.insert(dynamics.end(), {j.qdd, j.dq, j.dqd});
+  dynamics.insert(dynamics.end(), m_.begin(), m_.end());
+  dynamics.insert(dynamics.end(), q_bias_.begin(), q_bias_.end());
+  declare_unit(dynamics);
 
   q_.resize(n);
   qd_.resize(n);
@@ -103,7 +103,7 @@ ArmBlock::ArmBlock(arm::Chain chain, bool with_mq, bool joint_parameters)
   mass_matrix_.resize(n, n);
 }
 
-std::string ArmBlock::start(interp::BlockValues& v) {
+std::string ArmBlock::on_start(interp::BlockValues& v) {
   if (std::string e = update_chain(v); !e.empty()) return e;
   return arm::check(chain_);
 }
@@ -129,11 +129,9 @@ std::string ArmBlock::update_chain(interp::BlockValues& v) {
 void ArmBlock::evaluate(int unit, interp::BlockValues& v) {
   const int n = static_cast<int>(joints_.size());
   for (int i = 0; i < n; ++i) q_(i) = v.get(joints_[i].q);
-  if (unit == 0) {
+  if (unit == end_unit_) {
     const Eigen::Vector3d e = arm::end_position(chain_, ws_, q_);
-    v.set(ex_, e.x());
-    v.set(ey_, e.y());
-    v.set(ez_, e.z());
+    for (int a = 0; a < 3; ++a) v.set(end_[a], e(a));
     return;
   }
   for (int i = 0; i < n; ++i) {

@@ -19,7 +19,8 @@ namespace clyde::blocks {
 //   outputs    qdd_i; ex ey ez, the end point in base coordinates
 //   parameters m_i (mass; the link's inertia scales with it), b_i (viscous
 //              friction), k_i (spring), r_i (the spring's rest position),
-//              c_i (the spring's damper), gx gy gz (gravity), me (end mass)
+//              c_i (the spring's damper), gx gy gz (gravity), me (end mass);
+//              none of m, b, k, c, me may be negative
 //   with `mq`: auxiliaries M_i_j and Q_i (eq. 2-14), named with underscores
 //              (M_1_2, Q_1) since names are case-insensitive and q1 is taken.
 // The end point depends on the states only; qdd on the torques too.
@@ -30,7 +31,7 @@ class ArmBlock : public interp::Block {
   // them in update_chain().
   ArmBlock(arm::Chain chain, bool with_mq, bool joint_parameters = true);
 
-  std::string start(interp::BlockValues& values) override;
+  std::string on_start(interp::BlockValues& values) override;
   void evaluate(int unit, interp::BlockValues& values) override;
 
   const arm::Chain& chain() const { return chain_; }
@@ -55,7 +56,9 @@ class ArmBlock : public interp::Block {
   arm::Chain table_;  // as read; masses and inertias scale from it
   std::vector<Joint> joints_;
   bool joint_parameters_;
-  int gx_ = -1, gy_ = -1, gz_ = -1, end_mass_ = -1, ex_ = -1, ey_ = -1, ez_ = -1;
+  int gx_ = -1, gy_ = -1, gz_ = -1, end_mass_ = -1;
+  std::vector<int> end_;  // ex ey ez
+  int end_unit_ = -1;
   bool with_mq_;
   std::vector<int> m_, q_bias_;  // M_i_j (row-major) and Q_i, when with_mq_
   Eigen::VectorXd q_, qd_, tau_, qdd_, bias_;

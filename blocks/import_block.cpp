@@ -1,35 +1,42 @@
 #include "blocks/import_block.hpp"
 
-#include "lang/ast.hpp"
-
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 #include <vector>
 
-namespace clyde::interp {
+namespace clyde::blocks {
 namespace {
 
-class ImportBlock final : public Block {
+// A column name must be a variable name of the system language: a letter or
+// _, then letters, digits and _ (lang/'s rule, which blocks may not include).
+bool is_identifier(std::string_view s) {
+  auto letter = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; };
+  if (s.empty() || !letter(s[0])) return false;
+  for (char c : s)
+    if (!(letter(c) || std::isdigit(static_cast<unsigned char>(c)))) return false;
+  return true;
+}
+
+class ImportBlock final : public interp::Block {
  public:
   ImportBlock(std::vector<std::string> names, std::vector<double> time,
               std::vector<std::vector<double>> columns)
       : time_(std::move(time)), columns_(std::move(columns)) {
-    time_var_ = add({"t", BlockVarKind::Time, 0, false, "s", "time", -1, false});
-    std::vector<int> writes;
+    time_var_ = declare_time();
+    // The columns are functions of time alone.
     for (const std::string& n : names)
-      writes.push_back(add({n, BlockVarKind::Output, 0, false, "", "imported column", -1, false}));
-    outputs_ = writes;
-    add_unit({time_var_}, writes);
+      outputs_.push_back(declare_output({.name = n, .doc = "imported column",
+                                         .depends_on = interp::no_inputs()}));
+    declare_unit(outputs_);
   }
-
-  std::string start(BlockValues&) override { return ""; }
 
   // Linear interpolation; before the first and after the last sample the end
   // values hold.
-  void evaluate(int, BlockValues& v) override {
+  void evaluate(int, interp::BlockValues& v) override {
     const double t = v.get(time_var_);
     const size_t n = time_.size();
     size_t hi = static_cast<size_t>(std::upper_bound(time_.begin(), time_.end(), t) - time_.begin());
@@ -57,7 +64,7 @@ class ImportBlock final : public Block {
 
 }  // namespace
 
-std::unique_ptr<Block> import_csv(const std::string& path, std::string& error) {
+std::unique_ptr<interp::Block> import_csv(const std::string& path, std::string& error) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     error = path + ": error: cannot open the file";
@@ -96,7 +103,7 @@ std::unique_ptr<Block> import_csv(const std::string& path, std::string& error) {
         return nullptr;
       }
       for (size_t c = 1; c < cells.size(); ++c) {
-        if (!ast::is_identifier(cells[c].first)) {
+        if (!is_identifier(cells[c].first)) {
           at(line_no, cells[c].second, "'" + cells[c].first + "' cannot name a variable (letters, digits and _)");
           continue;
         }
@@ -141,4 +148,4 @@ std::unique_ptr<Block> import_csv(const std::string& path, std::string& error) {
   return std::make_unique<ImportBlock>(std::move(names), std::move(time), std::move(columns));
 }
 
-}  // namespace clyde::interp
+}  // namespace clyde::blocks

@@ -8,10 +8,10 @@
 
 #include "interpreter/system/block.hpp"
 
-namespace clyde::interp {
+namespace clyde::blocks {
 
 // Reads `path`; on failure returns null and sets `error` to
 // "file:line:col: error: ..." sentences (one per line).
-std::unique_ptr<Block> import_csv(const std::string& path, std::string& error);
+std::unique_ptr<interp::Block> import_csv(const std::string& path, std::string& error);
 
-}  // namespace clyde::interp
+}  // namespace clyde::blocks

@@ -9,36 +9,59 @@
 
 namespace clyde::blocks {
 
-using interp::BlockVarKind;
-
 namespace {
 
 class Mq3Block final : public interp::Block {
  public:
   Mq3Block() : ws_(3) {
-    const char* angles[] = {"theta1", "theta2", "theta3", "thetadot1", "thetadot2", "thetadot3"};
-    for (const char* a : angles)
-      in_.push_back(add({a, BlockVarKind::Input, 0, false, "", "", -1, false}));
+    const char* joint[] = {"waist", "shoulder", "elbow"};
+    for (int i = 0; i < 3; ++i)
+      in_.push_back(declare_input({.name = "theta" + std::to_string(i + 1), .unit = "rad",
+                                   .doc = std::string("angle of the ") + joint[i]}));
+    for (int i = 0; i < 3; ++i)
+      in_.push_back(declare_input({.name = "thetadot" + std::to_string(i + 1), .unit = "rad/s",
+                                   .doc = std::string("angular velocity of the ") + joint[i]}));
+    // M^-1 and Q are functions of the angles and velocities only.
     for (int i = 1; i <= 3; ++i)
       for (int j = 1; j <= 3; ++j)
-        minv_.push_back(add({"MM" + std::to_string(i) + std::to_string(j), BlockVarKind::Output, 0,
-                             false, "", "entry of M(theta)^-1", -1, false}));
+        minv_.push_back(declare_output({.name = "MM" + std::to_string(i) + std::to_string(j),
+                                        .doc = "entry of M(theta)^-1"}));
     for (int i = 1; i <= 3; ++i)
-      q_.push_back(add({"Q" + std::to_string(i), BlockVarKind::Output, 0, false, "",
-                        "entry of Q(theta, thetadot)", -1, false}));
+      q_.push_back(declare_output({.name = "Q" + std::to_string(i), .unit = "N m",
+                                   .doc = "entry of Q(theta, thetadot) (eq. 2-14)"}));
     // The listing's parameters and defaults (appendix, MQValue).
-    const std::pair<const char*, double> params[] = {
-        {"l1", 0.3},    {"l2", 0.5},  {"l3", 0.4},    {"m1", 25},    {"m2", 5},  {"m3", 10},
-        {"G", 9.801},   {"I1X", 0.1875}, {"I1Y", 0}, {"I1Z", 0.1875}, {"I2X", 0}, {"I2Y", 0.104},
-        {"I2Z", 0.104}, {"I3X", 0},   {"I3Y", 0.133}, {"I3Z", 0.133}};
-    for (const auto& [name, value] : params)
-      p_.push_back(add({name, BlockVarKind::Parameter, value, true, "", "as in MQValue", -1, false}));
+    struct Listed {
+      const char* name;
+      double value;
+      const char* unit;
+      std::string doc;
+    };
+    const std::string link[] = {"", "of link 1", "of link 2", "of link 3"};
+    const Listed params[] = {
+        {"l1", 0.3, "m", "length " + link[1]},
+        {"l2", 0.5, "m", "length " + link[2]},
+        {"l3", 0.4, "m", "length " + link[3]},
+        {"m1", 25, "kg", "mass " + link[1]},
+        {"m2", 5, "kg", "mass " + link[2]},
+        {"m3", 10, "kg", "mass " + link[3]},
+        {"G", 9.801, "m/s^2", "gravity, down the waist axis"},
+        {"I1X", 0.1875, "kg m^2", "inertia " + link[1] + " about its x axis"},
+        {"I1Y", 0, "kg m^2", "inertia " + link[1] + " about its y axis"},
+        {"I1Z", 0.1875, "kg m^2", "inertia " + link[1] + " about its z axis"},
+        {"I2X", 0, "kg m^2", "inertia " + link[2] + " about its x axis"},
+        {"I2Y", 0.104, "kg m^2", "inertia " + link[2] + " about its y axis"},
+        {"I2Z", 0.104, "kg m^2", "inertia " + link[2] + " about its z axis"},
+        {"I3X", 0, "kg m^2", "inertia " + link[3] + " about its x axis"},
+        {"I3Y", 0.133, "kg m^2", "inertia " + link[3] + " about its y axis"},
+        {"I3Z", 0.133, "kg m^2", "inertia " + link[3] + " about its z axis"}};
+    for (const Listed& p : params)
+      p_.push_back(declare_parameter({.name = p.name, .unit = p.unit, .value = p.value, .doc = p.doc}));
     std::vector<int> writes = minv_;
     writes.insert(writes.end(), q_.begin(), q_.end());
-    add_unit(in_, writes);
+    declare_unit(writes);
   }
 
-  std::string start(interp::BlockValues& v) override {
+  std::string on_start(interp::BlockValues& v) override {
     auto p = [&](int i) { return v.get(p_[i]); };
     chain_ = arm::thesis_three_link(p(3), p(4), p(5), p(0), p(1), p(2), p(6), p(7), p(8), p(9),
                                     p(10), p(11), p(12), p(13), p(14), p(15));

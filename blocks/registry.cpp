@@ -9,20 +9,33 @@
 namespace clyde::blocks {
 
 void register_all() {
-  interp::register_block({"arm", "a serial arm from a Denavit-Hartenberg table (default: the thesis arm)",
-                          &ArmBlock::make});
-  interp::register_block({"mq3", "the thesis's MQValue (M^-1 and Q of the three-link arm)", &make_mq3});
-  interp::register_block({"springbeam",
-                          "a flexible link as n rigid parts joined by springs (thesis ch. 5)",
-                          &SpringBeamBlock::make});
-  interp::register_block({"import", "measured data from a CSV file: one output a column, interpolated in time",
-                          [](const std::vector<std::string>& args, std::string& error) {
-                            if (args.size() != 1) {
-                              error = "import takes one argument, the CSV file";
-                              return std::unique_ptr<interp::Block>();
-                            }
-                            return interp::import_csv(args[0], error);
-                          }});
+  interp::register_block(
+      {.name = "arm",
+       .summary = "a serial arm from a Denavit-Hartenberg table (default: the thesis arm)",
+       .make = &ArmBlock::make,
+       .arguments = "[FILE] [mq]: an arm table file (default: the thesis's three-link arm); mq adds "
+                    "M_i_j and Q_i of eq. 2-14 as auxiliaries"});
+  interp::register_block({.name = "mq3",
+                          .summary = "the thesis's MQValue (M^-1 and Q of the three-link arm)",
+                          .make = &make_mq3});
+  interp::register_block(
+      {.name = "springbeam",
+       .summary = "a flexible link as n rigid parts joined by springs (thesis ch. 5)",
+       .make = &SpringBeamBlock::make,
+       .arguments = "[n] [a]: n parts, an integer >= 1 and <= 4096 (default 2); a (or 4-38a) for "
+                    "k = n E I/L (eq. 4-38a) instead of k = (n+1) E I/L (eq. 4-38)"});
+  interp::register_block(
+      {.name = "import",
+       .summary = "measured data from a CSV file: one output a column, interpolated in time",
+       .make =
+           [](const std::vector<std::string>& args, std::string& error) {
+             if (args.size() != 1) {
+               error = "import takes one argument, the CSV file";
+               return std::unique_ptr<interp::Block>();
+             }
+             return import_csv(args[0], error);
+           },
+       .arguments = "FILE: a CSV file, a header row of names with time first"});
 }
 
 }  // namespace clyde::blocks

@@ -1,10 +1,11 @@
 #include "blocks/spring_beam.hpp"
 
 #include <cmath>
+#include <cstdlib>
+
+#include "interpreter/system/parameter_range.hpp"
 
 namespace clyde::blocks {
-
-using interp::BlockVarKind;
 
 namespace {
 
@@ -12,6 +13,9 @@ namespace {
 // b = 0.02 m (printed rounded as 1.667e-9 m^4; the exact value gives the
 // thesis's k = 1666 and 1111 N m, the rounded one 1667), rho = 1.56 kg/m,
 // L = 0.6 m.
+// The part count, fixed when the block is made.
+const interp::Range kParts{.min = 1, .max = 4096, .integer = true};
+
 constexpr double kE = 200e9, kI = 0.01 * 0.01 * 0.01 * 0.02 / 12, kRho = 1.56, kL = 0.6,
                  kGravity = 9.8;
 
@@ -75,26 +79,26 @@ SpringBeamBlock::SpringBeamBlock(int n, SpringRule rule)
     : ArmBlock(spring_beam_chain(n, kE, kI, kRho, kL, kGravity, rule, 0), false, false),
       n_(n),
       rule_(rule) {
-  auto param = [&](const char* name, double v, const char* unit, const char* doc) {
-    return add({name, BlockVarKind::Parameter, v, true, unit, doc, -1, false});
-  };
-  e_ = param("E", kE, "Pa", "Young's modulus");
-  i_ = param("I", kI, "m^4", "second moment of area");
-  rho_ = param("rho", kRho, "kg/m", "mass per unit length");
-  l_ = param("L", kL, "m", "length");
-  g_ = param("g", kGravity, "m/s^2", "gravity, along -y of the base");
-  eta_ = param("eta", 0, "s", "the material's retardation time: each spring's damper is eta k");
-  k_ = add({"k", BlockVarKind::Auxiliary, 0, false, "N m", "spring stiffness (eq. 4-38/4-38a)", -1,
-            false});
-  omega1_ = add({"omega1", BlockVarKind::Auxiliary, 0, false, "rad/s",
-                 "first eigenfrequency linearised about the straight pose", -1, false});
+  // The beam's constants must be positive for its parts to have length,
+  // mass and stiffness; the framework checks them before update_chain().
+  e_ = declare_parameter({.name = "E", .unit = "Pa", .value = kE, .above = 0, .doc = "Young's modulus"});
+  i_ = declare_parameter({.name = "I", .unit = "m^4", .value = kI, .above = 0,
+                          .doc = "second moment of area"});
+  rho_ = declare_parameter({.name = "rho", .unit = "kg/m", .value = kRho, .above = 0,
+                            .doc = "mass per unit length"});
+  l_ = declare_parameter({.name = "L", .unit = "m", .value = kL, .above = 0, .doc = "length"});
+  g_ = declare_parameter({.name = "g", .unit = "m/s^2", .value = kGravity,
+                          .doc = "gravity, along -y of the base"});
+  eta_ = declare_parameter({.name = "eta", .unit = "s", .value = 0, .min = 0,
+                            .doc = "the material's retardation time: each spring's damper is eta k"});
+  k_ = declare_auxiliary({.name = "k", .unit = "N m/rad", .doc = "spring stiffness (eq. 4-38/4-38a)"});
+  omega1_ = declare_auxiliary({.name = "omega1", .unit = "rad/s",
+                               .doc = "first eigenfrequency linearised about the straight pose"});
 }
 
 std::string SpringBeamBlock::update_chain(interp::BlockValues& v) {
   const double E = v.get(e_), I = v.get(i_), rho = v.get(rho_), L = v.get(l_), g = v.get(g_),
                eta = v.get(eta_);
-  if (!(E > 0 && I > 0 && rho > 0 && L > 0)) return "E, I, rho and L must be positive";
-  if (!(eta >= 0)) return "eta must not be negative";
   chain_ = spring_beam_chain(n_, E, I, rho, L, g, rule_, eta);
   v.set(k_, spring_stiffness(n_, E, I, L, rule_));
   v.set(omega1_, first_eigenfrequency(chain_));
@@ -112,9 +116,13 @@ std::unique_ptr<interp::Block> SpringBeamBlock::make(const std::vector<std::stri
       rule = SpringRule::Eq4_38;
     } else {
       char* end = nullptr;
-      const long v = std::strtol(a.c_str(), &end, 10);
-      if (*end || v < 1 || v > 4096) {
-        error = "expected the number of parts (1 to 4096) or 'a' (eq. 4-38a), not '" + a + "'";
+      const double v = std::strtod(a.c_str(), &end);
+      if (a.empty() || *end) {
+        error = "expected the number of parts n or 'a' (eq. 4-38a), not '" + a + "'";
+        return nullptr;
+      }
+      if (auto problem = interp::check_range("n", kParts, v)) {
+        error = *problem;
         return nullptr;
       }
       n = static_cast<int>(v);

@@ -47,6 +47,8 @@ double first_eigenfrequency(const arm::Chain& chain);
 class SpringBeamBlock final : public ArmBlock {
  public:
   SpringBeamBlock(int n, SpringRule rule);
+  // The `syst` arguments: n (an integer from 1 to 4096, default 2), then `a`
+  // or `4-38a` for eq. 4-38a (`4-38`, the default, for eq. 4-38).
   static std::unique_ptr<interp::Block> make(const std::vector<std::string>& args,
                                              std::string& error);
 

@@ -85,7 +85,7 @@ if(CLYDE_FUZZ)
   target_link_options(parse_fuzz PRIVATE -fsanitize=fuzzer)
 endif()
 
-clyde_test_folder(blocks blocks clyde_blocks_arm clyde_test_support)
+clyde_test_folder(blocks blocks clyde_blocks clyde_test_support)
 
 # The prompt's line editing, typed at through a pseudo-terminal (forkpty:
 # libutil): line_reader_demo reads lines with LineReader and echoes them.

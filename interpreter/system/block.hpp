@@ -1,37 +1,27 @@
 // The face a native system (a block written in C++) shows the model: its
-// variables with their roles, defaults, units and documentation, and the
-// units of work it does, each with what it reads and writes, so that the
-// model sorts blocks and parsed systems together and knows which outputs
-// feed through from which inputs. Blocks include this header and nothing
-// else of the interpreter.
+// variables with their roles, defaults, units, ranges and documentation,
+// declared once in its constructor, and the units of work it does, each
+// with what it reads and writes, so that the model sorts blocks and parsed
+// systems together and knows which outputs feed through from which inputs.
+// Blocks include this header and nothing else of the interpreter.
 #pragma once
 
 #include <cstdint>
-#include <functional>
-#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "interpreter/system/block_registry.hpp"
+#include "interpreter/system/block_variable.hpp"
+#include "interpreter/system/declarations.hpp"
+
 namespace clyde::interp {
-
-enum class BlockVarKind { Input, Output, State, Derivative, Parameter, Auxiliary, Time };
-
-struct BlockVariable {
-  std::string name;
-  BlockVarKind kind = BlockVarKind::Auxiliary;
-  double value = 0;        // parameter default, state initial value, input default
-  bool has_value = false;  // an input without one must be connected
-  std::string unit;        // "kg", "N m", "rad"; "" when dimensionless
-  std::string doc;         // one line
-  int paired = -1;         // a state's derivative / a derivative's state
-  bool output = false;     // a state that is also an output
-};
 
 // One piece of evaluation: it reads some variables and writes others
 // (indices into Block::variables()). An output is written by exactly one
-// unit; what that unit reads is what the output depends on directly, so a
-// block declares its feedthrough by how it splits its work.
+// unit. The reads are derived from the declarations: the inputs the unit's
+// outputs depend on, or every input for a unit that writes derivatives or
+// auxiliaries.
 struct BlockUnit {
   std::vector<int> reads;
   std::vector<int> writes;
@@ -58,39 +48,47 @@ class Block {
   const std::vector<BlockUnit>& units() const { return units_; }
   int find(std::string_view name) const;
 
-  // Called at the start of every run, after the parameters are set (derive
-  // what depends on them only). A non-empty return is an error that stops
-  // the run before it begins.
-  virtual std::string start(BlockValues& values) = 0;
+  // Called at the start of every run, after the parameters are set: checks
+  // every parameter against its declared range, then lets the block derive
+  // what depends on them (on_start). A non-empty return is an error that
+  // stops the run before it begins.
+  std::string start(BlockValues& values);
   // Computes unit `unit`: reads its inputs from `values`, writes its outputs.
   virtual void evaluate(int unit, BlockValues& values) = 0;
 
  protected:
-  int add(BlockVariable v);
-  int add_state(std::string name, double initial, std::string unit, std::string doc,
-                std::string derivative_name, bool output = true);
-  void add_unit(std::vector<int> reads, std::vector<int> writes);
+  // Each returns the new variable's index.
+  int declare_parameter(ParameterDecl d);
+  int declare_input(InputDecl d);
+  // Declares the state and its derivative (derivative_of() finds it).
+  int declare_state(StateDecl d);
+  int declare_output(OutputDecl d);
+  int declare_auxiliary(AuxiliaryDecl d);
+  int declare_time();  // the block reads time as this variable
+  int derivative_of(int state) const { return variables_[state].paired; }
+
+  // A unit of work writing these outputs, derivatives and auxiliaries, done
+  // by evaluate(returned index). Declare it after the inputs.
+  int declare_unit(std::vector<int> writes);
+
+  // After the parameters passed their range checks: derive what depends on
+  // them; return "" or an error.
+  virtual std::string on_start(BlockValues&) { return ""; }
 
  private:
+  int add(BlockVariable v);
+  std::vector<int> inputs() const;
+
   std::vector<BlockVariable> variables_;
   std::vector<BlockUnit> units_;
+  std::vector<int> on_all_inputs_;  // outputs declared without depends_on
 };
 
-// Makes a block from the arguments written after its name in `syst`
-// (`arm:robot.dh:mq` gives {"robot.dh", "mq"}), or says why it cannot.
-using BlockFactory =
-    std::function<std::unique_ptr<Block>(const std::vector<std::string>& args, std::string& error)>;
-
-struct BlockType {
-  std::string name;     // lower case, as `syst` names it
-  std::string summary;  // one line, for `help` and the block list
-  BlockFactory make;
-};
-
-// The registry through which the interpreter finds blocks by name, without
-// including their headers.
-void register_block(BlockType type);
-const BlockType* find_block_type(std::string_view lower_name);
-std::vector<std::string> block_type_names();
+// Ways a block's declarations contradict themselves: an output, derivative
+// or auxiliary written by no unit or by two, an output depending on a
+// variable that is no input, a unit mixing outputs of narrower feedthrough
+// with derivatives, a parameter's default outside its range. Empty for a well-made block; the tests ask every
+// registered block.
+std::vector<std::string> declaration_problems(const Block& block);
 
 }  // namespace clyde::interp

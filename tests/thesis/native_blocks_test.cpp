@@ -325,7 +325,7 @@ TEST_F(NativeBlocks, SpringBeamMaterialDampingDecaysAtTheLinearisedRate) {
   EXPECT_NEAR(frequency("ey").spectrum_omega, omega_d, 0.005 * omega_d);
 
   EXPECT_FALSE(run("par eta: -1e-4\nsimu 0 0.1 0.001"));
-  EXPECT_NE(err().find("eta must not be negative"), std::string::npos) << err();
+  EXPECT_NE(err().find("eta must be >= 0, not -0.0001"), std::string::npos) << err();
 }
 
 // ---- (e) section 5.4's frequencies --------------------------------------------

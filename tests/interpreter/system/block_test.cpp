@@ -8,22 +8,22 @@ namespace clyde::test {
 namespace {
 
 using interp::BlockValues;
-using interp::BlockVarKind;
 
 // y' = k u, output y (no feedthrough): the test's integrator.
 class Integrator final : public interp::Block {
  public:
   Integrator() {
-    u_ = add({"u", BlockVarKind::Input, 0, true, "", "input", -1, false});
-    k_ = add({"k", BlockVarKind::Parameter, 1, true, "", "gain", -1, false});
-    y_ = add_state("y", 0, "", "output", "dy");
-    add_unit({u_, k_}, {variables()[y_].paired});
+    u_ = declare_input({.name = "u", .value = 0, .doc = "input"});
+    k_ = declare_parameter({.name = "k", .value = 1, .min = 0, .doc = "gain"});
+    y_ = declare_state({.name = "y", .doc = "output", .derivative = "dy"});
+    declare_unit({derivative_of(y_)});
   }
-  std::string start(BlockValues& v) override {
+  // Runs only once k has passed its range check.
+  std::string on_start(BlockValues&) override {
     ++starts;
-    return v.get(k_) < 0 ? "k must not be negative" : "";
+    return "";
   }
-  void evaluate(int, BlockValues& v) override { v.set(variables()[y_].paired, v.get(k_) * v.get(u_)); }
+  void evaluate(int, BlockValues& v) override { v.set(derivative_of(y_), v.get(k_) * v.get(u_)); }
   int starts = 0;
 
  private:
@@ -34,11 +34,10 @@ class Integrator final : public interp::Block {
 class Doubler final : public interp::Block {
  public:
   Doubler() {
-    w_ = add({"w", BlockVarKind::Input, 0, false, "", "input", -1, false});
-    z_ = add({"z", BlockVarKind::Output, 0, false, "", "twice the input", -1, false});
-    add_unit({w_}, {z_});
+    w_ = declare_input({.name = "w", .doc = "input"});
+    z_ = declare_output({.name = "z", .doc = "twice the input", .depends_on = interp::on_inputs({w_})});
+    declare_unit({z_});
   }
-  std::string start(BlockValues&) override { return ""; }
   void evaluate(int, BlockValues& v) override { v.set(z_, 2 * v.get(w_)); }
 
  private:
@@ -113,7 +112,7 @@ TEST_F(Blocks, BlockErrorsNameTheBlock) {
       << err();
   ASSERT_TRUE(run("syst testint\npar k: -1"));
   EXPECT_FALSE(run("simu 0 1"));
-  EXPECT_NE(err().find("testint: k must not be negative"), std::string::npos) << err();
+  EXPECT_NE(err().find("testint: k must be >= 0, not -1"), std::string::npos) << err();
 }
 
 }  // namespace

@@ -1,0 +1,67 @@
+// What a block writes in its constructor to declare a variable, one struct
+// per role, meant for C++20 designated initialisers so that every field is
+// named where it is set (as Drake's LeafSystem declares ports, state and
+// parameters):
+//   m_ = declare_parameter({.name = "m", .unit = "kg", .value = 1, .min = 0,
+//                           .doc = "mass"});
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace clyde::interp {
+
+struct ParameterDecl {
+  std::string name = {};
+  std::string unit = {};
+  double value = 0;  // the default
+  // Allowed values, checked by the framework at the start of every run and
+  // by check_parameter(): min/max inclusive, above/below exclusive.
+  std::optional<double> min = {}, above = {}, max = {}, below = {};
+  bool integer = false;
+  std::string doc = {};
+};
+
+struct StateDecl {
+  std::string name = {};
+  std::string unit = {};
+  double value = 0;  // the initial value
+  std::string doc = {};
+  std::string derivative = {};  // its derivative's name (unit: unit/s)
+  bool output = true;      // a state is an output unless said otherwise
+};
+
+struct InputDecl {
+  std::string name = {};
+  std::string unit = {};
+  std::optional<double> value = {};  // the default when unconnected; none: must be connected
+  std::string doc = {};
+};
+
+// The inputs an output depends on directly (its direct feedthrough). Left
+// unsaid, an output depends on every input: a block that forgets errs on
+// the safe side, as in Drake.
+struct DependsOn {
+  bool all_inputs = true;
+  std::vector<int> inputs = {};
+};
+inline DependsOn on_inputs(std::vector<int> inputs) { return {.all_inputs = false, .inputs = std::move(inputs)}; }
+inline DependsOn no_inputs() { return {.all_inputs = false, .inputs = {}}; }
+
+struct OutputDecl {
+  std::string name = {};
+  std::string unit = {};
+  std::string doc = {};
+  DependsOn depends_on = {};
+};
+
+// A value the block computes that is neither an output nor a derivative,
+// for `store`, `disp` and `plot`.
+struct AuxiliaryDecl {
+  std::string name = {};
+  std::string unit = {};
+  std::string doc = {};
+};
+
+}  // namespace clyde::interp
