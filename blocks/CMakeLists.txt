@@ -10,3 +10,8 @@ clyde_room(clyde_blocks blocks
   SOURCES arm_block.cpp mq3_block.cpp spring_beam.cpp import_block.cpp registry.cpp
   PUBLIC clyde_blocks_arm clyde_system)
 
+# update_block_tables docs/blocks.md: regenerates the doc's block tables from
+# the declarations (build/update_block_tables, beside build/clyde).
+add_executable(update_block_tables update_block_tables.cpp)
+target_link_libraries(update_block_tables PRIVATE clyde_blocks)
+set_target_properties(update_block_tables PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -8,7 +8,8 @@ clyde_room(clyde_text ${I}/text SOURCES text/suggest.cpp)
 
 # The native-block interface: all that blocks/ may see of the interpreter.
 clyde_room(clyde_system ${I}/system
-           SOURCES system/block.cpp system/block_registry.cpp system/parameter_range.cpp)
+           SOURCES system/block.cpp system/block_registry.cpp system/parameter_range.cpp
+                   system/block_doc.cpp system/doc_tables.cpp)
 
 # Expression semantics: the tape's operations, the built-in functions, and
 # constant evaluation of expressions (the same arithmetic as the tape).

@@ -11,6 +11,7 @@
 #include "interpreter/analysis/frequency.hpp"
 #include "interpreter/session/help_text.hpp"
 #include "interpreter/session/progress_bar.hpp"
+#include "interpreter/system/block_doc.hpp"
 #include "interpreter/text/suggest.hpp"
 #include "lang/parse.hpp"
 
@@ -805,6 +806,7 @@ void CommandRunner::help() {
       s_.out() << "  " << c.usage << std::string(c.usage.size() < 34 ? 34 - c.usage.size() : 1, ' ')
                << c.summary << '\n';
     s_.out() << "  macro NAME [ARG ...] ... end     define a macro; run it by typing its name\n";
+    if (!block_type_names().empty()) s_.out() << "blocks (syst NAME; help NAME describes one):\n" << block_list();
     return;
   }
   const std::string name = ast::lower(word(0));
@@ -817,8 +819,13 @@ void CommandRunner::help() {
       s_.out() << c->usage << "\n  " << c->summary << '\n';
     return;
   }
+  if (const BlockType* b = find_block_type(name)) {
+    s_.out() << block_help(*b);  // generated from the block's declarations
+    return;
+  }
   std::vector<std::string> names;
   for (const CommandInfo& c : command_table()) names.emplace_back(c.name);
+  for (const std::string& b : block_type_names()) names.push_back(b);
   fail_arg(0, "no command '" + name + "'" + did_you_mean(name, names));
 }
 

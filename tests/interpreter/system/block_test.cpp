@@ -115,5 +115,30 @@ TEST_F(Blocks, BlockErrorsNameTheBlock) {
   EXPECT_NE(err().find("testint: k must be >= 0, not -1"), std::string::npos) << err();
 }
 
+TEST_F(Blocks, HelpDescribesABlockFromItsDeclarations) {
+  ASSERT_TRUE(run("help testint")) << err();
+  EXPECT_EQ(out(),
+            "testint - y' = k u\n"
+            "\n"
+            "with no arguments (syst testint):\n"
+            "\n"
+            "parameters:\n"
+            "  name  unit  default  range  description\n"
+            "  k     -     1        >= 0   gain\n"
+            "\n"
+            "inputs:\n"
+            "  name  unit  default  description\n"
+            "  u     -     0        input\n"
+            "\n"
+            "states:\n"
+            "  name  unit  initial  derivative  output  description\n"
+            "  y     -     0        dy          yes     output\n");
+  // `help` alone lists the blocks after the commands; a command wins over a block.
+  ASSERT_TRUE(run("help"));
+  EXPECT_NE(out().find("\n  testint                           y' = k u\n"), std::string::npos) << out();
+  EXPECT_FALSE(run("help testin"));
+  EXPECT_NE(err().find("(did you mean 'testint'?)"), std::string::npos) << err();
+}
+
 }  // namespace
 }  // namespace clyde::test
