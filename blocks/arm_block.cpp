@@ -49,7 +49,7 @@ ArmBlock::ArmBlock(arm::Chain chain, bool with_mq, bool joint_parameters)
                                   .doc = "mass of link " + k + " (its inertia scales with it)"});
       j.friction = declare_parameter({.name = "b" + k, .unit = rev ? "N m s" : "N s",
                                       .value = l.friction, .min = 0,
-                                      .doc = "viscous friction of joint " + k});
+                                      .doc = "viscous friction of joint " + k + " (eq. 2-12)"});
       j.spring = declare_parameter({.name = "k" + k, .unit = rev ? "N m/rad" : "N/m",
                                     .value = l.spring, .min = 0, .doc = "spring of joint " + k});
       j.rest = declare_parameter({.name = "r" + k, .unit = pos, .value = l.rest,

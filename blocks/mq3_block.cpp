@@ -15,9 +15,10 @@ class Mq3Block final : public interp::Block {
  public:
   Mq3Block() : ws_(3) {
     const char* joint[] = {"waist", "shoulder", "elbow"};
+    const char* from[] = {"", ", from the horizontal", ", from the horizontal"};
     for (int i = 0; i < 3; ++i)
       in_.push_back(declare_input({.name = "theta" + std::to_string(i + 1), .unit = "rad",
-                                   .doc = std::string("angle of the ") + joint[i]}));
+                                   .doc = std::string("angle of the ") + joint[i] + from[i]}));
     for (int i = 0; i < 3; ++i)
       in_.push_back(declare_input({.name = "thetadot" + std::to_string(i + 1), .unit = "rad/s",
                                    .doc = std::string("angular velocity of the ") + joint[i]}));
@@ -28,7 +29,7 @@ class Mq3Block final : public interp::Block {
                                         .doc = "entry of M(theta)^-1"}));
     for (int i = 1; i <= 3; ++i)
       q_.push_back(declare_output({.name = "Q" + std::to_string(i), .unit = "N m",
-                                   .doc = "entry of Q(theta, thetadot) (eq. 2-14)"}));
+                                   .doc = "entry of Q(theta, thetadot) of eq. 2-14 (centrifugal, Coriolis, gravity)"}));
     // The listing's parameters and defaults (appendix, MQValue).
     struct Listed {
       const char* name;
@@ -41,19 +42,19 @@ class Mq3Block final : public interp::Block {
         {"l1", 0.3, "m", "length " + link[1]},
         {"l2", 0.5, "m", "length " + link[2]},
         {"l3", 0.4, "m", "length " + link[3]},
-        {"m1", 25, "kg", "mass " + link[1]},
-        {"m2", 5, "kg", "mass " + link[2]},
-        {"m3", 10, "kg", "mass " + link[3]},
+        {"m1", 25, "kg", "mass " + link[1] + " (centre of mass at mid-link)"},
+        {"m2", 5, "kg", "mass " + link[2] + " (centre of mass at mid-link)"},
+        {"m3", 10, "kg", "mass " + link[3] + " (centre of mass at mid-link)"},
         {"G", 9.801, "m/s^2", "gravity, down the waist axis"},
-        {"I1X", 0.1875, "kg m^2", "inertia " + link[1] + " about its x axis"},
-        {"I1Y", 0, "kg m^2", "inertia " + link[1] + " about its y axis"},
-        {"I1Z", 0.1875, "kg m^2", "inertia " + link[1] + " about its z axis"},
-        {"I2X", 0, "kg m^2", "inertia " + link[2] + " about its x axis"},
-        {"I2Y", 0.104, "kg m^2", "inertia " + link[2] + " about its y axis"},
-        {"I2Z", 0.104, "kg m^2", "inertia " + link[2] + " about its z axis"},
-        {"I3X", 0, "kg m^2", "inertia " + link[3] + " about its x axis"},
-        {"I3Y", 0.133, "kg m^2", "inertia " + link[3] + " about its y axis"},
-        {"I3Z", 0.133, "kg m^2", "inertia " + link[3] + " about its z axis"}};
+        {"I1X", 0.1875, "kg m^2", "inertia " + link[1] + " about its centre, on its frame's x axis"},
+        {"I1Y", 0, "kg m^2", "inertia " + link[1] + " about its centre, on its frame's y axis"},
+        {"I1Z", 0.1875, "kg m^2", "inertia " + link[1] + " about its centre, on its frame's z axis"},
+        {"I2X", 0, "kg m^2", "inertia " + link[2] + " about its centre, on its frame's x axis"},
+        {"I2Y", 0.104, "kg m^2", "inertia " + link[2] + " about its centre, on its frame's y axis"},
+        {"I2Z", 0.104, "kg m^2", "inertia " + link[2] + " about its centre, on its frame's z axis"},
+        {"I3X", 0, "kg m^2", "inertia " + link[3] + " about its centre, on its frame's x axis"},
+        {"I3Y", 0.133, "kg m^2", "inertia " + link[3] + " about its centre, on its frame's y axis"},
+        {"I3Z", 0.133, "kg m^2", "inertia " + link[3] + " about its centre, on its frame's z axis"}};
     for (const Listed& p : params)
       p_.push_back(declare_parameter({.name = p.name, .unit = p.unit, .value = p.value, .doc = p.doc}));
     std::vector<int> writes = minv_;
