@@ -139,12 +139,14 @@ std::vector<std::string> declaration_problems(const Block& block) {
     const BlockVariable& v = vars[i];
     const bool computed = v.kind == BlockVarKind::Output || v.kind == BlockVarKind::Derivative;
     if (computed && writers[i] == 0) out.push_back("'" + v.name + "' is written by no unit");
-    if (writers[i] > 1) out.push_back("'" + v.name + "' is written by " + std::to_string(writers[i]) + " units");
+    if (writers[i] > 1)
+      out.push_back("'" + v.name + "' is written by " + std::to_string(writers[i]) + " units");
     if (v.kind == BlockVarKind::Parameter)
       if (auto problem = check_parameter(block, static_cast<int>(i), v.value))
         out.push_back("the default of " + v.name + " is out of range: " + *problem);
     for (int d : v.depends_on)
-      if (d < 0 || static_cast<size_t>(d) >= vars.size() || vars[static_cast<size_t>(d)].kind != BlockVarKind::Input)
+      if (d < 0 || static_cast<size_t>(d) >= vars.size() ||
+          vars[static_cast<size_t>(d)].kind != BlockVarKind::Input)
         out.push_back("output '" + v.name + "' depends on something that is no input");
   }
   return out;

@@ -3,7 +3,8 @@
 // declared once in its constructor, and the units of work it does, each
 // with what it reads and writes, so that the model sorts blocks and parsed
 // systems together and knows which outputs feed through from which inputs.
-// Blocks include this header and nothing else of the interpreter.
+// Blocks include this header (and parameter_range.hpp to check their
+// arguments) and nothing else of the interpreter.
 #pragma once
 
 #include <cstdint>

@@ -68,7 +68,10 @@ class TableBuilder {
     auto [pattern, numbers] = numbered(name);
     std::vector<std::string> key = cells;
     key.back() = generic(cells.back(), numbers);
-    if (numbered_cell >= 0) key[static_cast<size_t>(numbered_cell)] = numbered(cells[static_cast<size_t>(numbered_cell)]).first;
+    if (numbered_cell >= 0) {
+      const auto c = static_cast<size_t>(numbered_cell);
+      key[c] = numbered(cells[c]).first;
+    }
     if (varying_ >= 0) key[static_cast<size_t>(varying_)].clear();
     key.push_back(pattern);
     if (!numbers.empty())
@@ -88,7 +91,10 @@ class TableBuilder {
       row.cells = g.members[0].second;
       if (n > 1) {
         row.cells.back() = g.key[row.cells.size() - 1];
-        if (g.numbered_cell >= 0) row.cells[static_cast<size_t>(g.numbered_cell)] = join(g, static_cast<size_t>(g.numbered_cell));
+        if (g.numbered_cell >= 0) {
+          const auto c = static_cast<size_t>(g.numbered_cell);
+          row.cells[c] = join(g, c);
+        }
         if (varying_ >= 0) {
           const size_t v = static_cast<size_t>(varying_);
           bool same = true;

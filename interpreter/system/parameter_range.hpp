@@ -21,8 +21,10 @@ std::string range_text(const Range& range);
 std::optional<std::string> check_range(std::string_view name, const Range& range, double value);
 
 // Why parameter `var` of `block` cannot be `value`, or nothing when it can
-// (a variable that is no parameter takes any value). The caller names the
-// system, as the simulator does: "beam: E must be > 0, not -1".
+// (a variable that is no parameter takes any value). `var` indexes
+// block.variables(), as it does the CheckedSystem that block_system() makes
+// of the block. The caller names the system, as the simulator does:
+// "beam: E must be > 0, not -1".
 std::optional<std::string> check_parameter(const Block& block, int var, double value);
 
 // A number as the messages and tables show it (10 significant digits).
