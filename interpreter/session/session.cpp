@@ -7,6 +7,7 @@
 
 #include "interpreter/ops/const_eval.hpp"
 #include "interpreter/plot/gnuplot.hpp"
+#include "interpreter/system/parameter_range.hpp"
 #include "lang/parse.hpp"
 
 namespace clyde::interp {
@@ -60,9 +61,18 @@ void Session::load(std::vector<CheckedSystemPtr> systems, bool keep_settings) {
 
 // ---- settings --------------------------------------------------------------
 
+std::optional<std::string> Session::parameter_problem(int var, double value) const {
+  const ModelVariable& mv = model_->variables()[var];
+  const CheckedSystem& sys = *model_->systems()[mv.system];
+  if (!sys.block) return std::nullopt;
+  if (auto why = check_parameter(*sys.block, mv.var, value)) return sys.name + ": " + *why;
+  return std::nullopt;
+}
+
 void Session::set_parameter(int var, double value) {
   if (!model_ || !model_->variables()[var].settable_by_par()) refuse("not a parameter");
   if (!std::isfinite(value)) refuse("the value must be finite");
+  if (auto why = parameter_problem(var, value)) refuse(*why);
   parameters_[var] = value;
 }
 

@@ -107,6 +107,9 @@ class Session {
   // Throw UserError (without a place; the caller adds it) for a variable of
   // the wrong role or a non-finite value.
   void set_parameter(int var, double value);
+  // Why a native block's parameter cannot take `value` (its declared
+  // range), as "beam: E must be > 0, not -1"; nothing when it can.
+  std::optional<std::string> parameter_problem(int var, double value) const;
   void set_initial_value(int var, double value);
   // Puts back settings taken earlier from parameters() / initial_values().
   void restore_settings(Overrides parameters, Overrides initial_values);

@@ -58,6 +58,8 @@ void CommandRunner::set_values(bool parameters) {
     if (!std::isfinite(value))
       fail(a.value->offset, "the value of '" + name + "' must be finite, not " + format_number(value),
            a.value->end - a.value->offset);
+    if (parameters)
+      if (auto why = s_.parameter_problem(v, value)) fail(a.value->offset, *why, a.value->end - a.value->offset);
     changes.emplace_back(v, value);
   }
   for (auto [v, value] : changes) {
