@@ -2,7 +2,7 @@
 # Euler, CRBA, ABA), arm tables and the thesis arm. Depends on nothing of ours.
 clyde_room(clyde_blocks_arm blocks/arm
   SOURCES arm/chain.cpp arm/dynamics.cpp arm/dh_table.cpp arm/thesis.cpp
-  PUBLIC Eigen3::Eigen)
+  PUBLIC Eigen3::Eigen PRIVATE clyde_text)
 
 # clyde_blocks: the native blocks (arm, mq3, springbeam, import) and their
 # registration; they see only the interpreter's block interface.

@@ -9,7 +9,8 @@ clyde_room(clyde_text ${I}/text SOURCES text/suggest.cpp text/number_format.cpp)
 # The native-block interface: all that blocks/ may see of the interpreter.
 clyde_room(clyde_system ${I}/system
            SOURCES system/block.cpp system/block_registry.cpp system/parameter_range.cpp
-                   system/block_doc.cpp system/doc_tables.cpp)
+                   system/block_doc.cpp system/doc_tables.cpp
+           PRIVATE clyde_text)
 
 # Expression semantics: the tape's operations, the built-in functions, and
 # constant evaluation of expressions (the same arithmetic as the tape).
@@ -34,7 +35,7 @@ clyde_room(clyde_solvers ${I}/solvers
            SOURCES solvers/integrator.cpp solvers/sundials_integrator.cpp
                    solvers/cvode_integrator.cpp solvers/arkode_integrator.cpp
                    solvers/eigen_dense_solver.cpp
-           PUBLIC Eigen3::Eigen PRIVATE sundials_serial)
+           PUBLIC Eigen3::Eigen PRIVATE sundials_serial clyde_text)
 
 # A model run over time: the simulator, discrete events, results.
 clyde_room(clyde_run ${I}/run SOURCES run/simulator.cpp run/results.cpp

@@ -2,6 +2,8 @@
 // once when a chain is built or read, never inside the algorithms.
 #include "blocks/arm/chain.hpp"
 
+#include "interpreter/text/number_format.hpp"
+
 #include <cmath>
 #include <cstdio>
 
@@ -9,11 +11,7 @@ namespace clyde::blocks::arm {
 
 namespace {
 
-std::string number(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", x);
-  return buf;
-}
+std::string number(double x) { return interp::format_number(x, 6); }
 
 std::optional<LinkProblem> problem(LinkField field, std::string message) {
   return LinkProblem{field, std::move(message)};

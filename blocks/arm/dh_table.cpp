@@ -2,6 +2,8 @@
 // a constant-expression evaluator, and the mapping of columns to Link fields.
 #include "blocks/arm/dh_table.hpp"
 
+#include "interpreter/text/number_format.hpp"
+
 #include <array>
 #include <cctype>
 #include <cerrno>
@@ -395,9 +397,7 @@ class Reader {
 
 std::string shortest(double x) {
   if (x == 0) return "0";  // also -0
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, r.ptr);
+  return interp::format_number(x);
 }
 
 // "k*pi/m" when it evaluates to exactly x, else the shortest decimal.

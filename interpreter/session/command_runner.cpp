@@ -3,7 +3,6 @@
 // at the argument they are about.
 #include <algorithm>
 #include <cctype>
-#include <sstream>
 #include "interpreter/session/command_runner.hpp"
 #include "interpreter/ops/const_eval.hpp"
 #include "interpreter/session/command_table.hpp"
@@ -14,12 +13,6 @@ namespace clyde::interp {
 
 namespace fs = std::filesystem;
 
-std::string significant(double x, int digits) {
-  std::ostringstream s;
-  s.precision(digits);
-  s << x;
-  return s.str();
-}
 
 void CommandRunner::fail(uint32_t offset, const std::string& message, uint32_t length) {
   UserError e;

@@ -90,7 +90,7 @@ class CommandRunner {
   const SourcePtr& src_;
 };
 
-// Numbers shown to the user with `digits` significant digits.
-std::string significant(double x, int digits = 10);
+// Values shown to the user: ten significant digits, as SIMNON showed them.
+constexpr int kShownDigits = 10;
 
 }  // namespace clyde::interp

@@ -3,6 +3,8 @@
 // return flags and captured messages into one readable sentence.
 #include "interpreter/solvers/sundials_integrator.hpp"
 
+#include "interpreter/text/number_format.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -14,11 +16,7 @@ namespace clyde::interp::sundials {
 
 namespace {
 
-std::string number(double x) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.10g", x);
-  return buf;
-}
+std::string number(double x) { return format_number(x, 10); }
 
 // SUNDIALS messages end with a full stop; our sentences add their own.
 std::string trimmed(std::string s) {

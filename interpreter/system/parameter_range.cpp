@@ -1,16 +1,13 @@
 #include "interpreter/system/parameter_range.hpp"
 
+#include "interpreter/text/number_format.hpp"
+
 #include <cmath>
 #include <sstream>
 
 namespace clyde::interp {
 
-std::string number_text(double value) {
-  std::ostringstream s;
-  s.precision(10);
-  s << value;
-  return s.str();
-}
+std::string number_text(double value) { return format_number(value, 10); }
 
 std::string range_text(const Range& r) {
   std::string bounds;

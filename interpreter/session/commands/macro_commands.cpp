@@ -39,7 +39,7 @@ void CommandRunner::write() {
         v = evaluate_constant(*expr, src_,
                               [&](const ast::Ref& r, Diagnostics& d) { return s_.name_value(r, src_, d); },
                               quiet);
-      item = v ? significant(*v) : word(i);
+      item = v ? format_number(*v, kShownDigits) : word(i);
     }
     line += (line.empty() ? "" : " ") + item;
   }

@@ -28,9 +28,9 @@ void CommandRunner::disp() {
     o << "rhs evals    " << r->rhs_calls << " (solver count " << r->stats.rhs_evals << ")\n";
     o << "failures     " << r->stats.error_test_failures << " error test, "
       << r->stats.nonlinear_failures << " convergence\n";
-    o << "last step    " << significant(r->stats.last_step, 6) << '\n';
+    o << "last step    " << format_number(r->stats.last_step, 6) << '\n';
     o << "restarts     " << r->stats.restarts << " (events: " << r->events.size() << ")\n";
-    o << "wall time    " << significant(r->wall_seconds * 1e3, 4) << " ms\n";
+    o << "wall time    " << format_number(r->wall_seconds * 1e3, 4) << " ms\n";
     o << "status       " << (r->failure ? "failed: " + r->failure->message : std::string("completed"))
       << '\n';
     return;
@@ -52,7 +52,7 @@ void CommandRunner::disp() {
     if (!r) fail_arg(0, "no simulation has run yet");
     if (r->events.empty()) s_.out() << "no events\n";
     for (const EventRecord& e : r->events)
-      s_.out() << "t = " << significant(e.time, 15) << "  " << e.what << '\n';
+      s_.out() << "t = " << format_number(e.time, 15) << "  " << e.what << '\n';
     return;
   }
   const Model& m = model();
@@ -66,7 +66,7 @@ void CommandRunner::disp() {
   for (int v : vars) {
     const std::optional<double> value = s_.current_value(v);
     s_.out() << m.display_name(v) << " = "
-             << (value ? significant(*value) : std::string("(not computed yet; run simu)")) << '\n';
+             << (value ? format_number(*value, kShownDigits) : std::string("(not computed yet; run simu)")) << '\n';
   }
 }
 
@@ -127,9 +127,9 @@ void CommandRunner::freq() {
   if (!f) fail_arg(0, why);
   const double two_pi = 2 * 3.14159265358979323846;
   s_.out() << "freq " << r->names[static_cast<size_t>(column)] << ": "
-           << significant(f->crossings_omega, 6) << " rad/s (" << significant(f->crossings_omega / two_pi, 6)
+           << format_number(f->crossings_omega, 6) << " rad/s (" << format_number(f->crossings_omega / two_pi, 6)
            << " Hz) from " << f->crossings << " mean crossings; spectral peak "
-           << significant(f->spectrum_omega, 6) << " rad/s (" << significant(f->spectrum_omega / two_pi, 6)
+           << format_number(f->spectrum_omega, 6) << " rad/s (" << format_number(f->spectrum_omega / two_pi, 6)
            << " Hz)\n";
 }
 
