@@ -143,12 +143,78 @@ struct CommandArg {
   ExprPtr value;              // Assignment only
 };
 
+// ---- macro control flow ----
+// The commands with a syntax of their own, parsed with the line. Expressions
+// are whole language expressions; their names (macro arguments, LET
+// variables, model variables) are resolved when the command runs.
+
+// FOR var = first TO last [STEP step]. TO and STEP end an expression only
+// at its top level, so `for i = 1 to n*2 step 0.5` and `to top` both work.
+struct For {
+  Name var;
+  ExprPtr first, last;
+  ExprPtr step;                // null without STEP (a step of 1)
+  uint32_t to_offset = 0;      // of the TO keyword
+  uint32_t step_offset = 0;    // of the STEP keyword, when there is one
+};
+
+// NEXT [var]
+struct Next {
+  std::optional<Name> var;
+};
+
+// IF condition GOTO label
+struct IfGoto {
+  ExprPtr condition;
+  Name label;
+  uint32_t goto_offset = 0;  // of the GOTO keyword
+};
+
+// GOTO label
+struct Goto {
+  Name label;
+};
+
+// LABEL name (any identifier, keywords included)
+struct Label {
+  Name name;
+};
+
+// LET var = value
+struct Let {
+  Name var;
+  ExprPtr value;
+};
+
+// One item of WRITE: 'quoted text' (shown as it is), a word that parses
+// whole as an expression (shown as its value; `text` is kept for when it has
+// none, e.g. a macro argument holding a file name), or any other word
+// (`out/x.csv`, `run$i`), shown as it is after `$` expansion.
+struct WriteItem {
+  enum class Kind { Text, Expression, Word };
+  Kind kind = Kind::Word;
+  std::string text;  // the unquoted text, or the word as written
+  ExprPtr value;     // Expression only
+  uint32_t offset = 0;
+  uint32_t end = 0;
+};
+
+// WRITE item ... (an assignment argument is an error)
+struct Write {
+  std::vector<WriteItem> items;
+};
+
+// What a command line is besides its verb and arguments: monostate for
+// every command without a syntax of its own.
+using CommandForm = std::variant<std::monostate, For, Next, IfGoto, Goto, Label, Let, Write>;
+
 struct Command {
   Name verb;                  // first word of the line
   std::vector<CommandArg> args;
   uint32_t offset = 0;        // of the verb
   uint32_t rest_offset = 0;   // first byte after the verb (for re-parsing)
   uint32_t end = 0;           // end of the line's text (before any comment)
+  CommandForm form;           // FOR, NEXT, IF, GOTO, LABEL, LET and WRITE
 };
 
 // A command file: one command per non-blank, non-comment line, in order.

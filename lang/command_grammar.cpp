@@ -1,5 +1,7 @@
 // Command lines: a verb, then blank-separated arguments, each an assignment
-// `name: expr` / `name[sys]: expr`, a 'quoted string' or a bare word.
+// `name: expr` / `name[sys]: expr`, a 'quoted string' or a bare word; then
+// the form of the control-flow commands (command_forms_grammar.cpp).
+#include "lang/command_forms.hpp"
 #include "lang/parse.hpp"
 #include "lang/x3_parsers.hpp"
 
@@ -155,6 +157,7 @@ bool parse_command(const SourcePtr& source, It begin, It end, ast::Command& out,
       }
       out.args.push_back(std::move(arg));
     }
+    parse_command_form(*source, out);
     return true;
   } catch (const x3::expectation_failure<It>& e) {
     report(diags, source, describe_failure(e.which(), e.where(), {*source, end, &state.open}));

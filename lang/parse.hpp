@@ -16,7 +16,9 @@ namespace clyde {
 ast::SystemFile parse_system_file(const SourcePtr& source, Diagnostics& diags);
 
 // Parses command lines: one command per line, blank lines and `"` comments
-// skipped.
+// skipped. FOR, NEXT, IF, GOTO, LABEL, LET and WRITE get their form
+// (ast::Command::form) too; a malformed one is reported, and its line left
+// out, like any other malformed line.
 ast::CommandFile parse_command_file(const SourcePtr& source, Diagnostics& diags);
 
 // Parses the whole of [begin, end) of `source` as one expression (for command
