@@ -18,7 +18,8 @@ ast::SystemFile parse_system_file(const SourcePtr& source, Diagnostics& diags);
 // Parses command lines: one command per line, blank lines and `"` comments
 // skipped. FOR, NEXT, IF, GOTO, LABEL, LET and WRITE get their form
 // (ast::Command::form) too; a malformed one is reported, and its line left
-// out, like any other malformed line.
+// out, like any other malformed line. The forms of arguments that depend on
+// macro arguments are parsed later (lang/argument_forms.hpp).
 ast::CommandFile parse_command_file(const SourcePtr& source, Diagnostics& diags);
 
 // Parses the whole of [begin, end) of `source` as one expression (for command

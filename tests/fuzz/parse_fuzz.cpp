@@ -1,6 +1,7 @@
-// libFuzzer target: any bytes, read as a system file and as command lines,
-// must produce a syntax tree or diagnostics -- never a crash, a hang or a
-// leak. Systems that check cleanly are also assembled and compiled.
+// libFuzzer target: any bytes, read as a system file, as command lines and
+// as each argument form, must produce a syntax tree or diagnostics -- never
+// a crash, a hang or a leak. Systems that check cleanly are also assembled
+// and compiled.
 #include <cstddef>
 #include <cstdint>
 #include <sstream>
@@ -8,6 +9,7 @@
 
 #include "interpreter/check/checked_system.hpp"
 #include "interpreter/compile/model.hpp"
+#include "lang/argument_forms.hpp"
 #include "lang/parse.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -27,6 +29,19 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   {
     Diagnostics diags;
     ast::CommandFile commands = parse_command_file(src, diags);
+    std::ostringstream out;
+    print(out, diags);
+  }
+  {
+    // The argument forms, on the whole text and on its second half.
+    Diagnostics diags;
+    const auto n = static_cast<uint32_t>(size);
+    for (uint32_t begin : {uint32_t{0}, n / 2}) {
+      (void)parse_reference(src, begin, n, diags);
+      (void)parse_plot_item(src, begin, n, diags);
+      (void)parse_block_spec(src, begin, n, diags);
+      (void)parse_word_template(src, begin, n, diags);
+    }
     std::ostringstream out;
     print(out, diags);
   }

@@ -9,6 +9,7 @@
 #include <random>
 #include <string_view>
 
+#include "lang/argument_forms.hpp"
 #include "parse_test_util.hpp"
 
 namespace clyde {
@@ -23,7 +24,8 @@ const std::string_view kPieces[] = {
     "==", "<", "<=", "<>", ">", ">=", "+", "-", "*", "/", "^", "**", "(", ")", "[", "]", ",",
     " IF ", " THEN ", " ELSE ", " AND ", " OR ", " NOT ", " ", "\t", "\n", "\r\n", "\r",
     "\" comment\n", "\"", "'", "''", "'q w'", "par ", "m3: ", "k[pi]: ", "\x01", "\xce\xb8",
-    "\0"sv, "\x7f", "sin(", "f()", "x[s]"};
+    "\0"sv, "\x7f", "sin(", "f()", "x[s]", "for ", "next ", "if ", " goto ", "label ", "let ",
+    "write ", " to ", " step ", "$", "$$", "${", "}", "a=", "arm(", ".csv"};
 
 std::string soup(std::mt19937& rng, int pieces) {
   std::uniform_int_distribution<size_t> pick(0, std::size(kPieces) - 1);
@@ -44,6 +46,11 @@ TEST(Robustness, RandomTokenSoup) {
     parse_expression(src, 0, static_cast<uint32_t>(text.size()), d);
     parse_expression(src, static_cast<uint32_t>(text.size() / 2),
                      static_cast<uint32_t>(text.size()), d);
+    const auto n = static_cast<uint32_t>(text.size());
+    (void)parse_reference(src, 0, n, d);
+    (void)parse_plot_item(src, 0, n, d);
+    (void)parse_block_spec(src, 0, n, d);
+    (void)parse_word_template(src, 0, n, d);
     (void)testing::printed(d);  // every diagnostic prints
     for (const Diagnostic& diag : d.all()) {
       EXPECT_LE(diag.offset, text.size());
