@@ -327,6 +327,15 @@ TEST(WriteForm, Errors) {
             "cmd:1:7: error: unexpected assignment here\n  write a: 1\n        ^~~~\n");
 }
 
+// Bytes outside ASCII may stand in words (file names), never in a form.
+TEST(CommandForms, NonAsciiBytes) {
+  EXPECT_EQ(commands("let x = \xc3\xa9").errors,
+            "cmd:1:9: error: unexpected character '\\xc3'\n  let x = \xc3\xa9\n          ^\n");
+  EXPECT_EQ(error("for i = 1 to 2 \xce\xb8"), "cmd:1:16: error: unexpected character '\\xce'");
+  EXPECT_EQ(error("goto \xce\xb8"), "cmd:1:6: error: unexpected character '\\xce'");
+  EXPECT_EQ(form("write f\xc3\xa9.csv"), "write word(f\xc3\xa9.csv)");
+}
+
 // ---- the forms among other commands ----------------------------------------
 
 TEST(CommandForms, OtherCommandsHaveNone) {
