@@ -36,8 +36,8 @@ struct PlotItem {
 
 // `[NAME=]TYPE[(ARG,...)]`, a native block of TYPE named NAME (default:
 // TYPE), or `[NAME=]FILE.csv`, measured data named NAME (default: the
-// file's stem). Which one is decided by the text: a spec whose last four
-// characters are `.csv` (in any case) is a file.
+// file's stem). Which one is decided by the text: a spec that ends in
+// `.csv` (any case) after its NAME= and something before is a file.
 struct BlockSpec {
   enum class Kind { Block, File };
   Kind kind = Kind::Block;
