@@ -45,6 +45,9 @@ struct BlockSpec {
   Name type;               // Block only, as written
   Text file;               // File only, as written (not searched for)
   std::vector<Text> args;  // Block only; `arm(a,,b)` has two (empty ones dropped)
+  bool parenthesised = false;  // Block only: `arm()` and `arm(x)`, not `arm`
+  // A bare name (`arm`, `ThreeLinkSys`): a block or a system file's name.
+  bool bare() const { return kind == Kind::Block && !alias && !parenthesised; }
 };
 
 // A word or quoted string with `$name`, `${name}` (a macro argument's text or

@@ -340,6 +340,7 @@ std::optional<ast::BlockSpec> parse_block_spec(const SourcePtr& source, uint32_t
   } else {
     const raw::BlockCall& call = boost::get<raw::BlockCall>(s.body.get());
     out.type = c.name(call.type);
+    out.parenthesised = call.args.has_value();
     if (call.args)
       for (const boost::optional<raw::Name>& a : *call.args)
         if (a) out.args.push_back(text_of(*a));

@@ -7,6 +7,7 @@
 #include "interpreter/ops/const_eval.hpp"
 #include "interpreter/session/command_table.hpp"
 #include "interpreter/text/suggest.hpp"
+#include "lang/argument_forms.hpp"
 #include "lang/parse.hpp"
 
 namespace clyde::interp {
@@ -49,39 +50,23 @@ std::string CommandRunner::word(size_t i) {
 
 // $name and ${name} in a word or a quoted string stand for a macro
 // argument's text or a variable's value (`export out/run$i.csv`); $$ is a
-// dollar sign.
+// dollar sign. lang parses the template; here the names get their values.
 std::string CommandRunner::expand(size_t i, const std::string& text) {
+  if (text.find('$') == std::string::npos) return text;
+  const std::optional<ast::WordTemplate> t = parse_arg(i, text, parse_word_template);
   std::string out;
-  for (size_t k = 0; k < text.size();) {
-    if (text[k] != '$') {
-      out += text[k++];
+  for (const ast::TemplatePiece& piece : t->pieces) {
+    if (piece.kind == ast::TemplatePiece::Kind::Text) {
+      out += piece.text;
       continue;
     }
-    if (k + 1 < text.size() && text[k + 1] == '$') {  // $$ is a dollar sign
-      out += '$';
-      k += 2;
-      continue;
-    }
-    size_t b = k + 1, e;
-    const bool braced = b < text.size() && text[b] == '{';
-    if (braced) {
-      e = text.find('}', b);
-      if (e == std::string::npos) fail_arg(i, "'${' without '}' in '" + text + "'");
-      ++b;
-    } else {
-      e = b;
-      while (e < text.size() && (std::isalnum(static_cast<unsigned char>(text[e])) || text[e] == '_')) ++e;
-    }
-    const std::string name = text.substr(b, e - b);
-    if (name.empty()) fail_arg(i, "expected a name after '$' in '" + text + "'");
-    const std::string key = ast::lower(name);
-    std::optional<std::string> value;
-    if (const std::string* actual = s_.macro_argument(key)) value = *actual;
-    if (!value)
-      if (auto v = s_.macro_variable(key)) value = format_number(*v);
-    if (!value) fail_arg(i, "'$" + name + "' names no macro argument or variable");
-    out += *value;
-    k = braced ? e + 1 : e;
+    const std::string& key = piece.name.key;
+    if (const std::string* actual = s_.macro_argument(key))
+      out += *actual;
+    else if (auto v = s_.macro_variable(key))
+      out += format_number(*v);
+    else
+      fail_arg(i, "'$" + piece.name.text + "' names no macro argument or variable");
   }
   return out;
 }
@@ -151,16 +136,9 @@ int CommandRunner::variable(const ast::Ref& ref, uint32_t) {
 
 int CommandRunner::variable(size_t i) {
   const ast::CommandArg& a = cmd_.args[i];
-  const std::string w = word(i);
-  std::string name = w, system;
-  const auto open = w.find('[');
-  if (open != std::string::npos && w.back() == ']') {
-    name = w.substr(0, open);
-    system = w.substr(open + 1, w.size() - open - 2);
-  }
-  if (!ast::is_identifier(name) || (open != std::string::npos && !ast::is_identifier(system)))
-    fail_arg(i, "expected a variable name (x or x[system]), not '" + w + "'");
-  return variable(name, system, a.offset, std::max<uint32_t>(1, a.end - a.offset));
+  const std::optional<ast::Ref> ref = parse_arg(i, word(i), parse_reference);
+  return variable(ref->name.text, ref->system ? ref->system->text : std::string(), a.offset,
+                  std::max<uint32_t>(1, a.end - a.offset));
 }
 
 namespace {

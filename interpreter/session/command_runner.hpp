@@ -5,11 +5,13 @@
 #pragma once
 
 #include <filesystem>
+#include <utility>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "interpreter/session/session.hpp"
+#include "lang/argument_forms.hpp"
 
 namespace clyde::interp {
 
@@ -72,14 +74,36 @@ class CommandRunner {
   int variable(const ast::Ref& ref, uint32_t offset);
   int variable(std::string_view name, std::string_view system, uint32_t offset, uint32_t length);
 
+  // Parses argument i, whose text (after macro substitution) is `text`,
+  // with one of lang's argument parsers (lang/argument_forms.hpp). Text as
+  // written is parsed in place, so errors point into the command; a
+  // substituted text is parsed on its own and its error placed at the
+  // argument (positions in the result then refer to that text).
+  template <class Parse>
+  auto parse_arg(size_t i, const std::string& text, Parse parse)
+      -> decltype(parse(SourcePtr(), 0u, 0u, std::declval<Diagnostics&>())) {
+    const ast::CommandArg& a = cmd_.args[i];
+    Diagnostics diags;
+    if (a.kind == ast::CommandArg::Kind::Word && text == a.text) {
+      auto parsed = parse(src_, a.offset, a.end, diags);
+      if (!parsed) throw UserError{diags};
+      return parsed;
+    }
+    auto own = std::make_shared<const Source>("<argument>", text);
+    auto parsed = parse(own, 0, static_cast<uint32_t>(text.size()), diags);
+    if (!parsed)
+      fail_arg(i, (diags.all().empty() ? std::string("malformed") : diags.all().front().message) +
+                      " (in '" + text + "')");
+    return parsed;
+  }
+
   void set_values(bool parameters);
   void show_value(int var);
   // A file on the search path, or a failure naming what was looked for
   // (`kind`: "system file", "data file", "file").
   std::filesystem::path find_file(const std::string& name, std::string_view kind, uint32_t offset);
-  CheckedSystemPtr block(size_t arg, const std::string& spec);
-  CheckedSystemPtr imported(size_t arg, const std::string& spec);
-  static bool is_csv(const std::string& spec);
+  CheckedSystemPtr block(size_t arg, const ast::BlockSpec& spec);
+  CheckedSystemPtr imported(size_t arg, const ast::BlockSpec& spec);
   void add_made(std::vector<CheckedSystemPtr>& systems, CheckedSystemPtr made, size_t i);
   std::vector<int> store_list();
   std::vector<Curve> curves();

@@ -1,11 +1,13 @@
 // The macro control flow of command files and macro bodies: LABEL, GOTO,
-// IF ... GOTO, FOR ... NEXT, run over a body of parsed commands.
-#include <cctype>
+// IF ... GOTO, FOR ... NEXT, run over a body of parsed commands. lang has
+// parsed each of them into its form (ast::Command::form); this file only
+// runs them.
 #include <cmath>
+#include <map>
+#include <variant>
 
 #include "interpreter/ops/const_eval.hpp"
 #include "interpreter/session/session.hpp"
-#include "lang/parse.hpp"
 
 namespace clyde::interp {
 
@@ -18,31 +20,22 @@ namespace {
   throw e;
 }
 
-// The text of a command after its verb, for commands with their own syntax
-// (LET, FOR, IF); offsets are kept so expressions report where they are.
-std::string_view rest_of(const CommandRef& c) {
-  const ast::Command& cmd = c.command();
-  return std::string_view(c.file->source->text()).substr(cmd.rest_offset, cmd.end - cmd.rest_offset);
+bool is_control(const ast::Command& c) {
+  return std::holds_alternative<ast::For>(c.form) || std::holds_alternative<ast::Next>(c.form) ||
+         std::holds_alternative<ast::IfGoto>(c.form) || std::holds_alternative<ast::Goto>(c.form) ||
+         std::holds_alternative<ast::Label>(c.form);
 }
 
-// Position of the whole word `word` (case-insensitive) in `text`, or npos.
-size_t find_word(std::string_view text, std::string_view word, size_t from = 0) {
-  const std::string lower_text = ast::lower(text);
-  for (size_t at = lower_text.find(word, from); at != std::string::npos;
-       at = lower_text.find(word, at + 1)) {
-    const bool start = at == 0 || std::isspace(static_cast<unsigned char>(text[at - 1]));
-    const size_t end = at + word.size();
-    const bool stop = end == text.size() || std::isspace(static_cast<unsigned char>(text[end]));
-    if (start && stop) return at;
+// The NEXT that closes the FOR at `pc`, counting nested loops; body.size()
+// when there is none.
+size_t matching_next(const std::vector<CommandRef>& body, size_t pc) {
+  size_t depth = 0;
+  for (size_t k = pc + 1; k < body.size(); ++k) {
+    const ast::CommandForm& f = body[k].command().form;
+    if (std::holds_alternative<ast::For>(f)) ++depth;
+    if (std::holds_alternative<ast::Next>(f) && depth-- == 0) return k;
   }
-  return std::string_view::npos;
-}
-
-std::string trim(std::string_view s) {
-  size_t b = 0, e = s.size();
-  while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
-  while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
-  return std::string(s.substr(b, e - b));
+  return body.size();
 }
 
 }  // namespace
@@ -61,37 +54,28 @@ bool Session::execute_all(const std::shared_ptr<const ast::CommandFile>& file, b
 bool Session::run_body(const std::vector<CommandRef>& body, bool keep_going) {
   // Labels first, so that GOTO can jump forwards.
   std::map<std::string, size_t> labels;
-  for (size_t i = 0; i < body.size(); ++i) {
-    const ast::Command& c = body[i].command();
-    if (c.verb.key != "label") continue;
-    if (c.args.size() != 1 || !ast::is_identifier(c.args[0].text))
-      fail_at(body[i], c.end, "LABEL takes one name");
-    if (!labels.emplace(ast::lower(c.args[0].text), i).second)
-      fail_at(body[i], c.args[0].offset, "a second label '" + c.args[0].text + "'",
-              static_cast<uint32_t>(c.args[0].text.size()));
-  }
+  for (size_t i = 0; i < body.size(); ++i)
+    if (const auto* label = std::get_if<ast::Label>(&body[i].command().form))
+      if (!labels.emplace(label->name.key, i).second)
+        fail_at(body[i], label->name.offset, "a second label '" + label->name.text + "'",
+                label->name.length());
   struct Loop {
     std::string var;
     double last, step;
     size_t start;  // the FOR command
   };
   std::vector<Loop> loops;
-  auto value = [&](const CommandRef& c, uint32_t begin, uint32_t end) {
+  auto value = [&](const CommandRef& c, const ast::Expr& e) {
     Diagnostics diags;
-    auto expr = parse_expression(c.file->source, begin, end, diags);
-    if (!expr) throw UserError{diags};
-    auto v = evaluate_constant(*expr, c.file->source,
-                               [&](const ast::Ref& r, Diagnostics& d) {
-                                 return name_value(r, c.file->source, d);
-                               },
-                               diags);
+    auto v = evaluate_constant(
+        e, c.file->source,
+        [&](const ast::Ref& r, Diagnostics& d) { return name_value(r, c.file->source, d); }, diags);
     if (!v) throw UserError{diags};
     return *v;
   };
-  auto jump = [&](const CommandRef& c, const std::string& label, uint32_t offset) {
-    auto it = labels.find(ast::lower(label));
-    if (it == labels.end())
-      fail_at(c, offset, "no label '" + label + "' here", static_cast<uint32_t>(label.size()));
+  auto jump = [&](const CommandRef& c, const ast::Name& label) {
+    auto it = labels.find(label.key);
+    if (it == labels.end()) fail_at(c, label.offset, "no label '" + label.text + "' here", label.length());
     return it->second;
   };
 
@@ -99,71 +83,52 @@ bool Session::run_body(const std::vector<CommandRef>& body, bool keep_going) {
   for (size_t pc = 0; pc < body.size() && !stopped_; ++pc) {
     const CommandRef& c = body[pc];
     const ast::Command& cmd = c.command();
-    const std::string& verb = cmd.verb.key;
     try {
       if (interrupt_) fail_at(c, cmd.offset, "interrupted", cmd.verb.length());
-      if (defining_ || (verb != "label" && verb != "goto" && verb != "if" && verb != "for" &&
-                        verb != "next")) {
+      if (defining_ || !is_control(cmd)) {
         execute(c);
         continue;
       }
-      const std::string_view rest = rest_of(c);
-      const uint32_t base = cmd.rest_offset;
-      if (verb == "label") continue;
-      if (verb == "goto") {
-        if (cmd.args.size() != 1) fail_at(c, cmd.end, "GOTO takes one label");
-        pc = jump(c, cmd.args[0].text, cmd.args[0].offset);
+      if (std::holds_alternative<ast::Label>(cmd.form)) continue;
+      if (const auto* go = std::get_if<ast::Goto>(&cmd.form)) {
+        pc = jump(c, go->label);
         continue;
       }
-      if (verb == "if") {
-        const size_t at = find_word(rest, "goto");
-        if (at == std::string_view::npos)
-          fail_at(c, cmd.end, "expected 'GOTO label' after the condition of IF");
-        const std::string label = trim(rest.substr(at + 4));
-        if (!ast::is_identifier(label)) fail_at(c, base + static_cast<uint32_t>(at), "expected a label after GOTO");
-        if (value(c, base, base + static_cast<uint32_t>(at)) != 0)
-          pc = jump(c, label, base + static_cast<uint32_t>(rest.find(label, at)));
+      if (const auto* cond = std::get_if<ast::IfGoto>(&cmd.form)) {
+        if (value(c, *cond->condition) != 0) pc = jump(c, cond->label);
         continue;
       }
-      if (verb == "for") {
-        // FOR var = first TO last [STEP step]
-        const size_t eq = rest.find('='), to = find_word(rest, "to"), step = find_word(rest, "step");
-        const std::string var = eq == std::string_view::npos ? "" : trim(rest.substr(0, eq));
-        if (!ast::is_identifier(var) || to == std::string_view::npos || to < eq)
-          fail_at(c, cmd.rest_offset, "expected FOR name = first TO last [STEP step]");
-        const double first = value(c, base + static_cast<uint32_t>(eq + 1), base + static_cast<uint32_t>(to));
-        const size_t last_end = step == std::string_view::npos ? rest.size() : step;
-        const double last = value(c, base + static_cast<uint32_t>(to + 2), base + static_cast<uint32_t>(last_end));
-        const double by = step == std::string_view::npos
-                              ? 1.0
-                              : value(c, base + static_cast<uint32_t>(step + 4), cmd.end);
-        if (by == 0 || !std::isfinite(by)) fail_at(c, base + static_cast<uint32_t>(step), "the STEP must not be 0");
-        // The matching NEXT, counting nested loops.
-        size_t depth = 0, next = body.size();
-        for (size_t k = pc + 1; k < body.size(); ++k) {
-          const std::string& v = body[k].command().verb.key;
-          if (v == "for") ++depth;
-          if (v == "next" && depth-- == 0) {
-            next = k;
-            break;
-          }
-        }
-        if (next == body.size()) fail_at(c, cmd.offset, "FOR without NEXT", cmd.verb.length());
-        variables_[ast::lower(var)] = first;
+      if (const auto* loop = std::get_if<ast::For>(&cmd.form)) {
+        const double first = value(c, *loop->first);
+        const double last = value(c, *loop->last);
+        const double by = loop->step ? value(c, *loop->step) : 1.0;
+        if (by == 0 || !std::isfinite(by)) fail_at(c, loop->step_offset, "the STEP must not be 0");
+        const size_t next = matching_next(body, pc);
+        if (next == body.size())
+          fail_at(c, cmd.offset,
+                  body.size() == 1 ? "FOR works in macros and command files, where a NEXT can "
+                                     "close it (a line typed alone has none)"
+                                   : "FOR without NEXT",
+                  cmd.verb.length());
+        variables_[loop->var.key] = first;
         // A rounding slack of a millionth of a step, so `for x = 0 to 1 step 0.1` reaches 1.
         if ((by > 0 && first > last + 1e-6 * by) || (by < 0 && first < last + 1e-6 * by)) {
           pc = next;
           continue;
         }
-        loops.push_back({ast::lower(var), last, by, pc});
+        loops.push_back({loop->var.key, last, by, pc});
         continue;
       }
-      // NEXT [var]
-      if (loops.empty()) fail_at(c, cmd.offset, "NEXT without FOR", cmd.verb.length());
+      const auto& next = std::get<ast::Next>(cmd.form);
+      if (loops.empty())
+        fail_at(c, cmd.offset,
+                body.size() == 1 ? "NEXT works in macros and command files, after a FOR"
+                                 : "NEXT without FOR",
+                cmd.verb.length());
       Loop& loop = loops.back();
-      if (!cmd.args.empty() && ast::lower(cmd.args[0].text) != loop.var)
-        fail_at(c, cmd.args[0].offset, "NEXT " + cmd.args[0].text + " closes FOR " + loop.var,
-                static_cast<uint32_t>(cmd.args[0].text.size()));
+      if (next.var && next.var->key != loop.var)
+        fail_at(c, next.var->offset, "NEXT " + next.var->text + " closes FOR " + loop.var,
+                next.var->length());
       double& v = variables_[loop.var];
       v += loop.step;
       if ((loop.step > 0 && v <= loop.last + 1e-6 * loop.step) ||

@@ -8,6 +8,7 @@
 #include "interpreter/ops/const_eval.hpp"
 #include "interpreter/plot/gnuplot.hpp"
 #include "interpreter/system/parameter_range.hpp"
+#include "interpreter/text/suggest.hpp"
 #include "lang/parse.hpp"
 
 namespace clyde::interp {
@@ -212,9 +213,16 @@ std::optional<double> Session::name_value_at(size_t level, const ast::Ref& r, co
     if (found.size() == 1)
       if (auto v = current_value(found[0])) return v;
   }
+  std::vector<std::string> known;
+  if (model_)
+    for (const ModelVariable& v : model_->variables()) known.push_back(v.name);
+  for (const auto& [key, value] : variables_) known.push_back(key);
+  if (level > 0)
+    for (const auto& [key, text] : frames_[level - 1].arguments) known.push_back(key);
   diags.error(src, r.name.offset,
-              "'" + r.name.text + "' has no value here (a command's numbers may use constants, "
-              "macro arguments, LET variables and model variables)",
+              "'" + r.name.text + "' has no value here" + did_you_mean(r.name.text, known) +
+                  " (a command's numbers may use constants, macro arguments, LET variables and "
+                  "model variables; 'quoted text' is written as it is)",
               r.name.length());
   return std::nullopt;
 }

@@ -45,7 +45,7 @@ std::string block_spec(const std::string& text) {
   return run(text, parse_block_spec, [](const ast::BlockSpec& b) {
     std::string s = b.alias ? cat(b.alias->text, " = ") : std::string();
     if (b.kind == ast::BlockSpec::Kind::File) return cat(s, "file ", b.file.text);
-    s += cat("block ", b.type.text);
+    s += cat("block ", b.type.text, b.parenthesised ? "()" : "");
     for (const ast::Text& a : b.args) s += cat(" <", a.text, ">");
     return s;
   });
@@ -148,13 +148,13 @@ TEST(PlotItem, Errors) {
 
 TEST(BlockSpec, Accepted) {
   EXPECT_EQ(block_spec("arm"), "block arm");
-  EXPECT_EQ(block_spec("arm()"), "block arm");
-  EXPECT_EQ(block_spec("springbeam(2,a)"), "block springbeam <2> <a>");
-  EXPECT_EQ(block_spec("robot=arm(two.dh,mq)"), "robot = block arm <two.dh> <mq>");
+  EXPECT_EQ(block_spec("arm()"), "block arm()");
+  EXPECT_EQ(block_spec("springbeam(2,a)"), "block springbeam() <2> <a>");
+  EXPECT_EQ(block_spec("robot=arm(two.dh,mq)"), "robot = block arm() <two.dh> <mq>");
   EXPECT_EQ(block_spec("left=Arm"), "left = block Arm");
-  EXPECT_EQ(block_spec("arm(a,,b,)"), "block arm <a> <b>");
+  EXPECT_EQ(block_spec("arm(a,,b,)"), "block arm() <a> <b>");
   EXPECT_EQ(block_spec("arm(my file.dh,x=1,f\xc3\xa9.dh)"),
-            "block arm <my file.dh> <x=1> <f\xc3\xa9.dh>");
+            "block arm() <my file.dh> <x=1> <f\xc3\xa9.dh>");
   EXPECT_EQ(block_spec("data.csv"), "file data.csv");
   EXPECT_EQ(block_spec("m=out/run 1.CSV"), "m = file out/run 1.CSV");
   EXPECT_EQ(block_spec("3=x.csv"), "file 3=x.csv");

@@ -9,39 +9,44 @@ namespace clyde::interp {
 namespace fs = std::filesystem;
 
 void CommandRunner::let() {
-  const std::string_view rest = std::string_view(src_->text()).substr(cmd_.rest_offset, cmd_.end - cmd_.rest_offset);
-  const size_t eq = rest.find('=');
-  std::string name(eq == std::string_view::npos ? rest : rest.substr(0, eq));
-  while (!name.empty() && std::isspace(static_cast<unsigned char>(name.back()))) name.pop_back();
-  while (!name.empty() && std::isspace(static_cast<unsigned char>(name.front()))) name.erase(name.begin());
-  if (!ast::is_identifier(name) || eq == std::string_view::npos)
-    fail(cmd_.rest_offset, "expected LET name = expression");
-  Diagnostics diags;
-  auto expr = parse_expression(src_, cmd_.rest_offset + static_cast<uint32_t>(eq + 1), cmd_.end, diags);
-  if (!expr) throw UserError{diags};
-  s_.set_macro_variable(ast::lower(name), value_of(*expr));
+  const auto& let = std::get<ast::Let>(cmd_.form);  // lang parsed `LET name = expression`
+  s_.set_macro_variable(let.var.key, value_of(*let.value));
 }
 
+// Quoted text as it is; an expression as its value (an unknown name is an
+// error, so a misspelt variable is not printed as a word); a macro formal
+// whose text is no number (a file name) as that text; any other word as it
+// is after `$` expansion.
 void CommandRunner::write() {
+  const auto& items = std::get<ast::Write>(cmd_.form).items;
   std::string line;
-  for (size_t i = 0; i < cmd_.args.size(); ++i) {
-    const ast::CommandArg& a = cmd_.args[i];
-    std::string item;
-    if (a.kind == ast::CommandArg::Kind::Quoted) {
-      item = a.text;
-    } else {
-      // A word that is a number, an expression or a variable is shown as
-      // its value; any other word as it is.
-      Diagnostics quiet;
-      auto expr = parse_expression(src_, a.offset, a.end, quiet);
-      std::optional<double> v;
-      if (expr)
-        v = evaluate_constant(*expr, src_,
-                              [&](const ast::Ref& r, Diagnostics& d) { return s_.name_value(r, src_, d); },
-                              quiet);
-      item = v ? format_number(*v, kShownDigits) : word(i);
+  for (size_t i = 0; i < items.size(); ++i) {
+    const ast::WriteItem& item = items[i];
+    std::string text;
+    switch (item.kind) {
+      case ast::WriteItem::Kind::Text:
+        text = item.text;
+        break;
+      case ast::WriteItem::Kind::Word:
+        text = i < cmd_.args.size() ? word(i) : item.text;
+        break;
+      case ast::WriteItem::Kind::Expression: {
+        const auto* ref = std::get_if<ast::Ref>(&item.value->node);
+        const std::string* formal = ref && !ref->system ? s_.macro_argument(ref->name.key) : nullptr;
+        Diagnostics diags;
+        const std::optional<double> v = evaluate_constant(
+            *item.value, src_, [&](const ast::Ref& r, Diagnostics& d) { return s_.name_value(r, src_, d); },
+            diags);
+        if (v)
+          text = format_number(*v, kShownDigits);
+        else if (formal)
+          text = *formal;
+        else
+          throw UserError{diags};
+        break;
+      }
     }
-    line += (line.empty() ? "" : " ") + item;
+    line += (line.empty() ? "" : " ") + text;
   }
   s_.out() << line << '\n';
 }

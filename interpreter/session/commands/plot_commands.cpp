@@ -10,6 +10,7 @@
 #include "interpreter/plot/gnuplot.hpp"
 #include "interpreter/session/command_runner.hpp"
 #include "interpreter/text/suggest.hpp"
+#include "lang/argument_forms.hpp"
 #include "lang/ast.hpp"
 
 namespace clyde::interp {
@@ -37,6 +38,10 @@ std::vector<Curve> CommandRunner::curves() {
   const Results* r = s_.results();
   if (!r) fail(cmd_.offset, "nothing to plot: no simulation has run yet", cmd_.verb.length());
   std::vector<Curve> out;
+  // A reference as the results name their columns: "x" or "x[sys]".
+  auto written = [](const ast::Ref& ref) {
+    return ref.name.text + (ref.system ? "[" + ref.system->text + "]" : std::string());
+  };
   auto stored = [&](size_t i, const std::string& name) {
     if (r->column_of(name) >= 0) return;
     // A variable of the model that was not stored, or no variable at all.
@@ -45,17 +50,13 @@ std::vector<Curve> CommandRunner::curves() {
                 "simulate again");
   };
   for (size_t i = 0; i < cmd_.args.size(); ++i) {
-    const std::string w = word(i);
+    const std::optional<ast::PlotItem> item = parse_arg(i, word(i), parse_plot_item);
     Curve c;
     c.run = r->number;
-    const auto open = w.find('(');
-    if (open != std::string::npos) {
-      if (w.back() != ')' || open == 0) fail_arg(i, "expected y(x) for a phase plot, not '" + w + "'");
-      c.y = w.substr(0, open);
-      c.x = w.substr(open + 1, w.size() - open - 2);
+    c.y = written(item->y);
+    if (item->x) {
+      c.x = written(*item->x);
       stored(i, *c.x);
-    } else {
-      c.y = w;
     }
     stored(i, c.y);
     out.push_back(c);

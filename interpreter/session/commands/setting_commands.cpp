@@ -3,6 +3,7 @@
 #include <cmath>
 #include "interpreter/session/command_runner.hpp"
 #include "interpreter/text/suggest.hpp"
+#include "lang/argument_forms.hpp"
 
 namespace clyde::interp {
 
@@ -86,12 +87,13 @@ std::vector<int> CommandRunner::store_list() {
     return out;
   }
   for (const std::string& name : s_.store_names()) {
-    std::string n = name, sys;
-    if (auto open = name.find('['); open != std::string::npos) {
-      n = name.substr(0, open);
-      sys = name.substr(open + 1, name.size() - open - 2);
-    }
-    const int v = variable(n, sys, cmd_.offset, cmd_.verb.length());
+    // Checked by `store` when typed; parsed again for the model of now.
+    auto text = std::make_shared<const Source>("<store list>", name);
+    Diagnostics diags;
+    const std::optional<ast::Ref> ref = parse_reference(text, 0, static_cast<uint32_t>(name.size()), diags);
+    if (!ref) fail(cmd_.offset, "the store list's '" + name + "' is not a variable name", cmd_.verb.length());
+    const int v = variable(ref->name.text, ref->system ? ref->system->text : std::string(), cmd_.offset,
+                           cmd_.verb.length());
     if (m.variables()[v].kind == VarKind::Time) continue;  // time is always stored
     out.push_back(v);
   }

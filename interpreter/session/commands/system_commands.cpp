@@ -4,6 +4,7 @@
 #include "interpreter/session/command_runner.hpp"
 #include "interpreter/session/search_path.hpp"
 #include "interpreter/text/suggest.hpp"
+#include "lang/argument_forms.hpp"
 #include "lang/parse.hpp"
 
 namespace clyde::interp {
@@ -27,32 +28,20 @@ fs::path CommandRunner::find_file(const std::string& name, std::string_view kind
 // `[NAME=]BLOCK[(ARG,...)]`: a native block, named NAME (default: BLOCK),
 // made from its arguments; an argument naming a file on the search path is
 // passed as that file's path.
-CheckedSystemPtr CommandRunner::block(size_t i, const std::string& spec) {
-  std::string name, rest = spec;
-  if (auto eq = spec.find('='); eq != std::string::npos) {
-    name = spec.substr(0, eq);
-    rest = spec.substr(eq + 1);
-  }
-  std::string type_text = rest;
-  std::vector<std::string> args;
-  if (auto open = rest.find('('); open != std::string::npos) {
-    if (rest.back() != ')') fail_arg(i, "expected ')' to close the block's arguments in '" + spec + "'");
-    type_text = rest.substr(0, open);
-    std::stringstream ss(rest.substr(open + 1, rest.size() - open - 2));
-    for (std::string a; std::getline(ss, a, ',');)
-      if (!a.empty()) args.push_back(a);
-  }
-  const std::string type = ast::lower(type_text);
-  const BlockType* bt = find_block_type(type);
+CheckedSystemPtr CommandRunner::block(size_t i, const ast::BlockSpec& spec) {
+  const std::string& type_text = spec.type.text;
+  const BlockType* bt = find_block_type(spec.type.key);
   if (!bt) {
     std::vector<std::string> names = block_type_names();
-    fail_arg(i, "no block named '" + type_text + "'" + did_you_mean(type, names) + "; blocks: " +
+    fail_arg(i, "no block named '" + type_text + "'" + did_you_mean(type_text, names) + "; blocks: " +
                     join(names, " "));
   }
-  if (name.empty()) name = type_text;
-  for (std::string& a : args)
-    if (auto found = find_on_path(a, s_.search_path()); found && a.find('.') != std::string::npos)
-      a = found->string();
+  const std::string name = spec.alias ? spec.alias->text : type_text;
+  std::vector<std::string> args;
+  for (const ast::Text& a : spec.args) {
+    const std::optional<fs::path> found = find_on_path(a.text, s_.search_path());
+    args.push_back(found && a.text.find('.') != std::string::npos ? found->string() : a.text);
+  }
   std::string error;
   std::unique_ptr<Block> made = bt->make(args, error);
   if (!made) fail_arg(i, "the block " + bt->name + " cannot be made: " + error);
@@ -61,14 +50,9 @@ CheckedSystemPtr CommandRunner::block(size_t i, const std::string& spec) {
 
 // `[NAME=]FILE.csv`: measured data as a system named NAME (default: the
 // file's stem).
-CheckedSystemPtr CommandRunner::imported(size_t i, const std::string& spec) {
-  std::string name, file = spec;
-  if (auto eq = spec.find('='); eq != std::string::npos) {
-    name = spec.substr(0, eq);
-    file = spec.substr(eq + 1);
-  }
-  const fs::path path = find_file(file, "data file", cmd_.args[i].offset);
-  if (name.empty()) name = path.stem().string();
+CheckedSystemPtr CommandRunner::imported(size_t i, const ast::BlockSpec& spec) {
+  const fs::path path = find_file(spec.file.text, "data file", cmd_.args[i].offset);
+  const std::string name = spec.alias ? spec.alias->text : path.stem().string();
   // The interpreter finds blocks only through the registry: `import` is one.
   const BlockType* importer = find_block_type("import");
   if (!importer) fail_arg(i, "importing data needs the native blocks, which this program was built without");
@@ -88,17 +72,14 @@ void CommandRunner::add_made(std::vector<CheckedSystemPtr>& systems, CheckedSyst
   systems.push_back(std::move(made));
 }
 
-bool CommandRunner::is_csv(const std::string& spec) {
-  const std::string l = ast::lower(spec);
-  return l.size() > 4 && l.compare(l.size() - 4, 4, ".csv") == 0;
-}
 
 void CommandRunner::import() {
   need_args(1, 1);
-  const std::string spec = word(0);
-  if (!is_csv(spec)) fail_arg(0, "import reads a .csv file (a header row of names, time first)");
+  const std::optional<ast::BlockSpec> spec = parse_arg(0, word(0), parse_block_spec);
+  if (spec->kind != ast::BlockSpec::Kind::File)
+    fail_arg(0, "import reads a .csv file (a header row of names, time first)");
   std::vector<CheckedSystemPtr> systems = s_.systems();
-  add_made(systems, imported(0, spec), 0);
+  add_made(systems, imported(0, *spec), 0);
   s_.load(std::move(systems), true);
 }
 
@@ -108,20 +89,34 @@ void CommandRunner::syst() {
   std::vector<CheckedSystemPtr> systems;
   for (size_t i = 0; i < cmd_.args.size(); ++i) {
     const std::string name = word(i);
-    if (is_csv(name)) {
-      add_made(systems, imported(i, name), i);
+    // NAME=TYPE(ARGS) and DATA.csv by their form; a bare name is a system
+    // file on the search path, else a block; anything else a file's path.
+    Diagnostics spec_errors;
+    const auto text = std::make_shared<const Source>("<argument>", name);
+    const std::optional<ast::BlockSpec> spec =
+        parse_block_spec(text, 0, static_cast<uint32_t>(name.size()), spec_errors);
+    if (spec && spec->kind == ast::BlockSpec::Kind::File) {
+      add_made(systems, imported(i, *spec), i);
       continue;
     }
-    const bool block_spec = name.find('=') != std::string::npos || name.find('(') != std::string::npos;
     const bool on_path = find_on_path(name, s_.search_path()).has_value();
-    if (block_spec || (!on_path && find_block_type(ast::lower(name)))) {
-      add_made(systems, block(i, name), i);
+    if (spec && (!spec->bare() || (!on_path && find_block_type(spec->type.key)))) {
+      add_made(systems, block(i, *spec), i);
       continue;
     }
-    if (!on_path)
+    if (!on_path) {
       if (auto near = nearest_name(name, block_type_names()))
         fail_arg(i, "no system file '" + name + "' on the search path, and no block of that name "
                     "(did you mean the block '" + *near + "'?)");
+      if (!spec && !spec_errors.all().empty()) {
+        // Neither a file nor a well-formed block: say both.
+        try {
+          find_file(name, "system file", cmd_.args[i].offset);
+        } catch (UserError& e) {
+          fail_arg(i, e.diagnostics.all().front().message + "; as a block, " + spec_errors.all().front().message);
+        }
+      }
+    }
     const fs::path path = find_file(name, "system file", cmd_.args[i].offset);
     std::string why;
     SourcePtr src = read_source_file(path.string(), why);

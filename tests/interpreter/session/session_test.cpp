@@ -256,11 +256,31 @@ TEST_F(SessionCommands, LoopsAndJumpsRunInMacros) {
                    "label twice\nlet s = 2*s\nif s < 100 goto twice\nwrite s\nEND\n");
   ASSERT_TRUE(run("count 4")) << err();
   EXPECT_EQ(out(), "160\n");  // 10, 20, 40, 80, 160
+  // Typed alone (at the prompt), a loop has no NEXT to reach.
   EXPECT_FALSE(run("for i = 1 to 3"));
-  EXPECT_NE(err().find("FOR without NEXT"), std::string::npos) << err();
+  EXPECT_NE(err().find("cmd:1:1: error: FOR works in macros and command files, where a NEXT can close it"),
+            std::string::npos)
+      << err();
+  EXPECT_FALSE(run("for i = 1 to 3\nwrite i"));
+  EXPECT_NE(err().find("cmd:1:1: error: FOR without NEXT"), std::string::npos) << err();
+  EXPECT_FALSE(run("next"));
+  EXPECT_NE(err().find("cmd:1:1: error: NEXT works in macros and command files, after a FOR"),
+            std::string::npos)
+      << err();
   write("nolabel.t", "MACRO nolabel\ngoto nowhere\nEND\n");
   EXPECT_FALSE(run("nolabel"));
   EXPECT_NE(err().find("no label 'nowhere' here"), std::string::npos) << err();
+}
+
+TEST_F(SessionCommands, WriteShowsValuesAndRefusesUnknownNames) {
+  write("decay.t", kDecay);
+  write("say.t", "MACRO say file\nwrite 'file' file out/$file\nEND\n");
+  ASSERT_TRUE(run("syst decay\nsimu 0 1 0.5\nlet n = 3\nwrite 'x =' x 'n+1 =' n+1\nsay r.csv")) << err();
+  EXPECT_EQ(out(), "x = 0.1353353347 n+1 = 4\nfile r.csv out/r.csv\n");  // default tolerances
+  EXPECT_FALSE(run("write xx x"));
+  EXPECT_NE(err().find("cmd:1:7: error: 'xx' has no value here (did you mean 'x'?)"), std::string::npos)
+      << err();
+  EXPECT_EQ(out(), "") << "nothing is written when an item fails";
 }
 
 TEST_F(SessionCommands, StopEndsTheCommands) {
