@@ -16,18 +16,8 @@ using testing::printed;
 using testing::source;
 using testing::tree;
 
-struct Parsed {
-  ast::CommandFile file;
-  std::string errors;
-};
-
-Parsed commands(const std::string& text) {
-  Diagnostics d;
-  Parsed p;
-  p.file = parse_command_file(source(text, "cmd"), d);
-  p.errors = printed(d);
-  return p;
-}
+using Parsed = testing::Commands;
+using testing::commands;
 
 // The form of a command in one line: "for i = 1 to (* n 2) step 0.5".
 std::string show_form(const ast::Command& c) {

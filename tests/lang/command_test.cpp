@@ -15,18 +15,8 @@ using testing::source;
 using testing::tree;
 using Kind = ast::CommandArg::Kind;
 
-struct Commands {
-  ast::CommandFile file;
-  std::string errors;
-};
-
-Commands commands(const std::string& text) {
-  Diagnostics d;
-  Commands c;
-  c.file = parse_command_file(source(text, "cmd"), d);
-  c.errors = printed(d);
-  return c;
-}
+using testing::Commands;
+using testing::commands;
 
 // "verb | word(a) quoted(b) name=tree ..." for one command.
 std::string show(const ast::Command& c) {

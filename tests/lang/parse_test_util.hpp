@@ -71,6 +71,20 @@ inline std::string printed(const Diagnostics& d) {
   return s.str();
 }
 
+// Command lines parsed as a command file named "cmd", with the printed errors.
+struct Commands {
+  ast::CommandFile file;
+  std::string errors;
+};
+
+inline Commands commands(const std::string& text) {
+  Diagnostics d;
+  Commands c;
+  c.file = parse_command_file(source(text, "cmd"), d);
+  c.errors = printed(d);
+  return c;
+}
+
 // The tree of `text` as one expression, or its printed errors.
 inline std::string expr(const std::string& text) {
   auto src = source(text);
