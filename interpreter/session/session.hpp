@@ -167,6 +167,8 @@ class Session {
   Gnuplot& gnuplot();  // started on first use
 
  private:
+  class BodyRun;  // control_flow.cpp
+
   // The command-file machinery (control_flow.cpp, macros.cpp).
   bool execute_all(const std::shared_ptr<const ast::CommandFile>& file, bool keep_going);
   // Runs a macro body or command file with the macro control flow (LABEL,
