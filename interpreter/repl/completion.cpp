@@ -1,5 +1,7 @@
 #include "interpreter/repl/completion.hpp"
 
+#include "interpreter/compile/model.hpp"
+
 #include <algorithm>
 
 #include "interpreter/system/block.hpp"

@@ -12,27 +12,9 @@
 #include "interpreter/solvers/integrator.hpp"
 #include "interpreter/compile/model.hpp"
 #include "interpreter/run/results.hpp"
+#include "interpreter/run/run_state.hpp"
 
 namespace clyde::interp {
-
-// What a run leaves behind, so that `simu cont` can go on from it and
-// `disp` can show final values.
-struct RunState {
-  std::vector<double> slots;
-  std::vector<double> modes;
-  std::vector<double> next_sample;  // per discrete system
-  double t = 0;
-  bool valid = false;
-};
-
-// Model variable index -> value, for parameters and initial values.
-using Overrides = std::unordered_map<int, double>;
-
-struct RunRequest {
-  double t0 = 0, t1 = 1;
-  double dt = 0;          // communication (store) interval; 0: (t1 - t0) / 1000
-  bool resume = false;    // continue from RunState (t0 is then its time)
-};
 
 class Simulator {
  public:

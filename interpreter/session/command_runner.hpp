@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "interpreter/compile/model.hpp"
 #include "interpreter/session/session.hpp"
 #include "lang/argument_forms.hpp"
 

@@ -6,7 +6,9 @@
 #include <sstream>
 
 #include "interpreter/ops/const_eval.hpp"
+#include "interpreter/compile/model.hpp"
 #include "interpreter/plot/gnuplot.hpp"
+#include "interpreter/run/simulator.hpp"
 #include "interpreter/system/parameter_range.hpp"
 #include "interpreter/text/suggest.hpp"
 #include "lang/parse.hpp"

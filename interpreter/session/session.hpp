@@ -30,13 +30,18 @@
 #include <vector>
 
 #include "interpreter/plot/plot_state.hpp"
-#include "interpreter/run/simulator.hpp"
+#include "interpreter/run/results.hpp"
+#include "interpreter/run/run_state.hpp"
 #include "lang/ast.hpp"
 #include "lang/diagnostics.hpp"
 
 namespace clyde::interp {
 
 class Gnuplot;
+class Model;
+struct CheckedSystem;
+using ModelPtr = std::shared_ptr<const Model>;
+using CheckedSystemPtr = std::shared_ptr<const CheckedSystem>;
 
 // One command of a parsed command file.
 struct CommandRef {

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "interpreter/compile/model.hpp"
 #include "interpreter/session/session.hpp"
 
 namespace clyde::test {
