@@ -87,6 +87,53 @@ bool is_structural_keyword(std::string_view word) {
   return true;
 }
 
+namespace {
+
+char lower(char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; }
+
+// Levenshtein distance, case-insensitive, one row at a time.
+size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diag = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      const bool same = lower(a[i - 1]) == lower(b[j - 1]);
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (same ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+std::string_view nearest_keyword(std::string_view typed,
+                                 std::initializer_list<std::string_view> words) {
+  if (typed.size() > 64) return {};  // nobody mistypes 64 letters
+  std::string_view best;
+  size_t best_distance = 0;
+  for (std::string_view w : words) {
+    const size_t d = edit_distance(typed, w);
+    const size_t limit = std::max<size_t>(1, std::max(typed.size(), w.size()) / 3);
+    if (d == 0 || d > limit) continue;
+    if (best.empty() || d < best_distance) {
+      best = w;
+      best_distance = d;
+    }
+  }
+  return best;
+}
+
+std::string upper(std::string_view word) {
+  std::string s(word);
+  for (char& c : s)
+    if (c >= 'a' && c <= 'z') c = static_cast<char>(c - 'a' + 'A');
+  return s;
+}
+
 bool match_keyword(It p, It end, std::string_view word) {
   if (static_cast<size_t>(end - p) < word.size()) return false;
   if (!equal_lower(std::string_view(p, word.size()), word)) return false;

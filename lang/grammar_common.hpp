@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <initializer_list>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -54,6 +55,16 @@ bool is_keyword(std::string_view word);
 bool is_structural_keyword(std::string_view word);
 // True when [p, end) starts with `word` (lower case) as a whole word.
 bool match_keyword(It p, It end, std::string_view word);
+
+// The word of `words` (lower case) nearest to `typed`, for "did you mean":
+// case-insensitive, within an edit distance of a third of the longer word
+// (at least 1), and not `typed` itself; empty when none is near. The same
+// rule as the interpreter's did_you_mean (interpreter/text/suggest.cpp),
+// which lang cannot link.
+std::string_view nearest_keyword(std::string_view typed,
+                                 std::initializer_list<std::string_view> words);
+// A keyword as messages name it: "STATE".
+std::string upper(std::string_view word);
 
 // Skips blanks and `"` comments, and line ends too when `newlines`.
 It skip_space(It p, It end, bool newlines);

@@ -1,5 +1,6 @@
 // System files: the statement grammar (one logical line at a time) and the
 // driver that groups lines into systems and recovers from errors line by line.
+#include <algorithm>
 #include <optional>
 
 #include "lang/parse.hpp"
@@ -38,6 +39,7 @@ struct section_parser : x3::parser<section_parser> {
 };
 
 struct header_id : annotate_position {};
+struct header_after_kind_id;
 struct system_kind_id;
 struct system_kw_id;
 struct system_name_id : annotate_position {};
@@ -60,6 +62,7 @@ struct expression_id;  // the expression records its own place
 struct end_of_statement_id;
 
 x3::rule<header_id, raw::Header> const header = "a system header";
+x3::rule<header_after_kind_id, raw::Name> const header_after_kind = "a system header";
 x3::rule<system_kind_id, SystemKind> const system_kind = "CONTINUOUS, DISCRETE or CONNECTING";
 x3::rule<system_kw_id> const system_kw = "'SYSTEM'";
 x3::rule<system_name_id, raw::Name> const system_name = "a system name";
@@ -82,6 +85,8 @@ x3::rule<expression_id, raw::Operand> const expression = "an expression";
 x3::rule<end_of_statement_id> const end_of_statement = "end of statement";
 
 auto const header_def = system_kind > system_kw > system_name > end_of_header;
+// The rest of a header whose first word is misspelt.
+auto const header_after_kind_def = system_kw > system_name > end_of_header;
 auto const system_kind_def = (kw("continuous") >> x3::attr(SystemKind::Continuous)) |
                              (kw("discrete") >> x3::attr(SystemKind::Discrete)) |
                              (kw("connecting") >> x3::attr(SystemKind::Connecting));
@@ -112,10 +117,10 @@ auto const def_op_def = (x3::char_('=') >> !x3::lit('=')) | x3::char_(':');
 auto const expression_def = expression_parser{};
 auto const end_of_statement_def = x3::eoi;
 
-BOOST_SPIRIT_DEFINE(header, system_kind, system_kw, system_name, end_of_header, end_line,
-                    end_of_end, statement_line, statement, declaration, decl_kind, names, name,
-                    section_mark, definition, target, subscript, close_bracket, def_op,
-                    expression, end_of_statement)
+BOOST_SPIRIT_DEFINE(header, header_after_kind, system_kind, system_kw, system_name,
+                    end_of_header, end_line, end_of_end, statement_line, statement, declaration,
+                    decl_kind, names, name, section_mark, definition, target, subscript,
+                    close_bracket, def_op, expression, end_of_statement)
 
 // ---- logical lines ---------------------------------------------------------
 
@@ -215,6 +220,74 @@ std::vector<Line> logical_lines(It text, It end) {
   return lines;
 }
 
+// ---- misspelt keywords -----------------------------------------------------
+
+bool is_system_kind(const Token& t) {
+  return t.kind == Token::Ident && (match_keyword(t.begin, t.end, "continuous") ||
+                                    match_keyword(t.begin, t.end, "discrete") ||
+                                    match_keyword(t.begin, t.end, "connecting"));
+}
+
+std::string_view nearest_system_kind(const Token& t) {
+  return nearest_keyword(t.text(), {"continuous", "discrete", "connecting"});
+}
+
+// `CONTINOUS SYSTEM s`, `CONT SYSTEM s`, `Continous s`: the first word of
+// [p, end) was meant as CONTINUOUS, DISCRETE or CONNECTING, because SYSTEM
+// follows it or, unless `only_before_system`, because it is near one of them.
+bool misspelt_header(It p, It end, bool only_before_system) {
+  const Token t = token_at(p, end);
+  if (t.kind != Token::Ident || is_keyword(t.text())) return false;
+  const It q = skip_space(t.end, end, false);
+  if (match_keyword(q, end, "system")) return true;
+  return !only_before_system && !nearest_system_kind(t).empty();
+}
+
+// The declaration keywords, for suggestions.
+const std::initializer_list<std::string_view> kDeclarationWords = {
+    "input", "output", "state", "der", "new", "time", "tsamp"};
+
+// A line shaped like a declaration whose first word is not a keyword
+// (`STATES x y`, `INPUTT u, v`, `SORTD`): a word, then only names (and
+// commas), no '='. None when the line is not so shaped, or when it is one word
+// near no keyword (an assignment cut short: `x`).
+struct Misspelt {
+  Token word;
+  std::string_view meant;  // the nearest keyword, or empty
+  bool has_names = false;
+};
+
+std::optional<Misspelt> misspelt_declaration(It begin, It end) {
+  Misspelt m;
+  m.word = token_at(begin, end);
+  if (m.word.kind != Token::Ident || is_keyword(m.word.text())) return std::nullopt;
+  for (It p = skip_space(m.word.end, end, true); p != end; p = skip_space(p, end, true)) {
+    const Token t = token_at(p, end);
+    if (t.kind == Token::Ident) {
+      m.has_names = true;
+    } else if (!(t.kind == Token::Punct && t.text() == ",")) {
+      return std::nullopt;
+    }
+    p = t.end;
+  }
+  m.meant = m.has_names
+                ? nearest_keyword(m.word.text(), kDeclarationWords)
+                : nearest_keyword(m.word.text(), {"input", "output", "state", "der", "new", "time",
+                                                  "tsamp", "initial", "sort", "end"});
+  if (!m.has_names && m.meant.empty()) return std::nullopt;
+  return m;
+}
+
+std::string misspelt_message(const Misspelt& m) {
+  const bool declaration =
+      m.has_names || std::find(kDeclarationWords.begin(), kDeclarationWords.end(), m.meant) !=
+                         kDeclarationWords.end();
+  std::string s = concat(declaration ? "unknown declaration '" : "unknown keyword '",
+                         show(m.word), "'");
+  if (!m.meant.empty()) return concat(s, " (did you mean ", upper(m.meant), "?)");
+  return concat(s, " (a declaration is INPUT, OUTPUT, STATE, DER, NEW, TIME or TSAMP)");
+}
+
 // ---- the driver ------------------------------------------------------------
 
 std::string kind_text(SystemKind k) {
@@ -237,12 +310,14 @@ class SystemFileParser {
     const std::string& text = source_->text();
     const It begin = text.data(), end = begin + text.size();
     enum class Mode { Outside, Body, Skip } mode = Mode::Outside;
-    for (const Line& line : logical_lines(begin, end)) {
+    const std::vector<Line> lines = logical_lines(begin, end);
+    if (lines.empty()) empty_file();
+    for (const Line& line : lines) {
       const Token first = token_at(line.begin, line.end);
-      const bool is_header = first.kind == Token::Ident &&
-                             (match_keyword(first.begin, first.end, "continuous") ||
-                              match_keyword(first.begin, first.end, "discrete") ||
-                              match_keyword(first.begin, first.end, "connecting"));
+      // Inside a system a misspelt header needs its SYSTEM to be told from a
+      // statement.
+      const bool is_header =
+          is_system_kind(first) || misspelt_header(line.begin, line.end, mode == Mode::Body);
       const bool is_end =
           first.kind == Token::Ident && match_keyword(first.begin, first.end, "end");
       if (mode == Mode::Body) {
@@ -257,7 +332,11 @@ class SystemFileParser {
           mode = open(line) ? Mode::Body : Mode::Skip;
           continue;
         }
-        statement(line);
+        if (statement(line) == "end") {
+          // `ENDD`, reported: the system ends here, unloaded.
+          current_.reset();
+          mode = Mode::Outside;
+        }
         continue;
       }
       if (mode == Mode::Skip && !is_header) {
@@ -287,9 +366,20 @@ class SystemFileParser {
  private:
   struct Open {
     ast::System system;
+    std::string header;  // "CONTINUOUS SYSTEM", or a misspelt kind as typed
     bool failed = false;
     bool initial = false;  // between INITIAL and SORT
   };
+
+  // A file of nothing but blanks and comments.
+  void empty_file() {
+    const std::string& text = source_->text();
+    const bool blank = std::all_of(text.begin(), text.end(),
+                                   [](char c) { return is_blank(c) || is_line_end(c); });
+    const std::string what = concat("'", source_->name(), "'");
+    diags_.error(source_, 0,
+                 blank ? concat(what, " is empty") : concat(what, " holds only comments"));
+  }
 
   static uint32_t length(const Token& t) {
     return static_cast<uint32_t>(std::max<ptrdiff_t>(1, t.end - t.begin));
@@ -323,6 +413,8 @@ class SystemFileParser {
 
   bool open(const Line& line) {
     current_.reset();
+    const Token first = token_at(line.begin, line.end);
+    if (!is_system_kind(first)) return open_misspelt(line, first);
     raw::Header h;
     bool matched;
     if (!parse(header, line, h, matched)) return false;
@@ -330,6 +422,27 @@ class SystemFileParser {
     current_->system.kind = h.kind;
     current_->system.name = convert_.name(h.name);
     current_->system.offset = convert_.offset(line.begin);
+    current_->header = kind_text(h.kind);
+    return true;
+  }
+
+  // `CONTINOUS SYSTEM s`: reported, and the body still parsed (so that its
+  // errors come in the same run), but the system is not kept.
+  bool open_misspelt(const Line& line, const Token& kind) {
+    const std::string_view meant = nearest_system_kind(kind);
+    error({kind.begin,
+           concat("unknown system kind '", show(kind), "'",
+                  meant.empty() ? std::string(" (a system is CONTINUOUS, DISCRETE or CONNECTING)")
+                                : concat(" (did you mean ", upper(meant), "?)")),
+           length(kind)});
+    raw::Name name;
+    bool matched;
+    if (!parse(header_after_kind, Line{kind.end, line.end}, name, matched)) return false;
+    current_ = Open{};
+    current_->system.name = convert_.name(name);
+    current_->system.offset = convert_.offset(line.begin);
+    current_->header = concat(show(kind), " SYSTEM");
+    current_->failed = true;
     return true;
   }
 
@@ -345,7 +458,7 @@ class SystemFileParser {
   void missing_end(It at) {
     const ast::System& s = current_->system;
     const int line = source_->locate(s.offset).line;
-    std::string message = concat("'END' expected (to close '", kind_text(s.kind), " ",
+    std::string message = concat("'END' expected (to close '", current_->header, " ",
                                  s.name.text, "' at line ", std::to_string(line), ")");
     current_.reset();  // s dies here
     error({at, std::move(message), 1});
@@ -362,7 +475,13 @@ class SystemFileParser {
     return true;
   }
 
-  void statement(const Line& line) {
+  // Returns the keyword a misspelt declaration-shaped line was taken for
+  // ("end" for `ENDD`), else empty.
+  std::string_view statement(const Line& line) {
+    if (const auto m = misspelt_declaration(line.begin, line.end)) {
+      error({m->word.begin, misspelt_message(*m), length(m->word)});
+      return m->meant;
+    }
     raw::Statement st;
     bool matched;
     if (!parse(statement_line, line, st, matched)) {
@@ -376,13 +495,14 @@ class SystemFileParser {
           m += " (to continue the line above, end it with the operator)";
         error({t.begin, std::move(m), length(t)});
       }
-      return;
+      return {};
     }
     try {
       st.apply_visitor(Add{*this});
     } catch (const SyntaxError& e) {
       error(e);
     }
+    return {};
   }
 
   struct Add {
@@ -454,15 +574,20 @@ ast::SystemFile parse_system_file(const SourcePtr& source, Diagnostics& diags) {
   return file;
 }
 
-bool looks_like_system_file(const Source& source) {
+FileStart file_start(const Source& source) {
   using namespace detail;
   const std::string& text = source.text();
-  It p = text.data();
-  const It end = p + text.size();
-  p = skip_space(p, end, true);
-  for (const char* k : {"continuous", "discrete", "connecting"})
-    if (match_keyword(p, end, k)) return true;
-  return false;
+  const It end = text.data() + text.size();
+  const It p = skip_space(text.data(), end, true);
+  if (p == end) return FileStart::Empty;
+  const It eol = line_end(p, end);
+  if (is_system_kind(token_at(p, eol))) return FileStart::System;
+  if (misspelt_header(p, eol, false)) return FileStart::MisspeltSystem;
+  return FileStart::Other;
+}
+
+bool looks_like_system_file(const Source& source) {
+  return file_start(source) == FileStart::System;
 }
 
 }  // namespace clyde

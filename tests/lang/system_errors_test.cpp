@@ -124,6 +124,113 @@ TEST(SystemErrors, Headers) {
             "t.t:2:5: error: unexpected 'junk' after 'END'\n  END junk\n      ^~~~\n");
 }
 
+TEST(SystemErrors, MisspeltHeaders) {
+  // Reported at the word; the body is still parsed, so its errors come in
+  // the same run, but the system is not kept.
+  auto p = system_file("CONTINOUS SYSTEM kw\nx = (1\nend\ncontinuous system ok\ny = 1\nend\n");
+  EXPECT_EQ(p.errors,
+            "t.t:1:1: error: unknown system kind 'CONTINOUS' (did you mean CONTINUOUS?)\n"
+            "  CONTINOUS SYSTEM kw\n  ^~~~~~~~~\n"
+            "t.t:2:7: error: expected ')' to close '(' at column 5\n  x = (1\n        ^\n");
+  EXPECT_EQ(dump(p.file), "continuous ok\n  y = 1\n");
+  EXPECT_EQ(system_errors("Discete system d\nend\n"),
+            "t.t:1:1: error: unknown system kind 'Discete' (did you mean DISCRETE?)\n"
+            "  Discete system d\n  ^~~~~~~\n");
+  EXPECT_EQ(system_errors("conecting system c\nend\n"),
+            "t.t:1:1: error: unknown system kind 'conecting' (did you mean CONNECTING?)\n"
+            "  conecting system c\n  ^~~~~~~~~\n");
+  // Any word before SYSTEM; a near word without SYSTEM gets the rest checked.
+  EXPECT_EQ(system_errors("CONT SYSTEM a\nEND\n"),
+            "t.t:1:1: error: unknown system kind 'CONT' (a system is CONTINUOUS, DISCRETE or "
+            "CONNECTING)\n  CONT SYSTEM a\n  ^~~~\n");
+  EXPECT_EQ(system_errors("Continous kw\nend\n"),
+            "t.t:1:1: error: unknown system kind 'Continous' (did you mean CONTINUOUS?)\n"
+            "  Continous kw\n  ^~~~~~~~~\n");
+  EXPECT_EQ(system_errors("CONTINOUS SYSTEM a b\nEND\n"),
+            "t.t:1:1: error: unknown system kind 'CONTINOUS' (did you mean CONTINUOUS?)\n"
+            "  CONTINOUS SYSTEM a b\n  ^~~~~~~~~\n"
+            "t.t:1:20: error: unexpected 'b' after the system name\n  CONTINOUS SYSTEM a b\n"
+            "                     ^\n");
+  // Inside a system a misspelt header needs its SYSTEM; the END it lacks
+  // names it as typed.
+  p = system_file("continuous system a\nx = 1\ncontinous system b\ny = 2\n");
+  EXPECT_EQ(p.errors,
+            "t.t:3:1: error: 'END' expected (to close 'CONTINUOUS SYSTEM a' at line 1)\n"
+            "  continous system b\n  ^\n"
+            "t.t:3:1: error: unknown system kind 'continous' (did you mean CONTINUOUS?)\n"
+            "  continous system b\n  ^~~~~~~~~\n"
+            "t.t:4:6: error: 'END' expected (to close 'continous SYSTEM b' at line 3)\n"
+            "  y = 2\n       ^\n");
+  EXPECT_TRUE(p.file.systems.empty());
+}
+
+TEST(SystemErrors, MisspeltDeclarationsAndSections) {
+  EXPECT_EQ(body_error("STATES x"),
+            "t.t:2:1: error: unknown declaration 'STATES' (did you mean STATE?)\n  STATES x\n"
+            "  ^~~~~~\n");
+  EXPECT_EQ(body_error("INPUTT u, v"),
+            "t.t:2:1: error: unknown declaration 'INPUTT' (did you mean INPUT?)\n  INPUTT u, v\n"
+            "  ^~~~~~\n");
+  EXPECT_EQ(body_error("outputs y1 y2"),
+            "t.t:2:1: error: unknown declaration 'outputs' (did you mean OUTPUT?)\n"
+            "  outputs y1 y2\n  ^~~~~~~\n");
+  EXPECT_EQ(body_error("DERR dx"),
+            "t.t:2:1: error: unknown declaration 'DERR' (did you mean DER?)\n  DERR dx\n"
+            "  ^~~~\n");
+  EXPECT_EQ(body_error("Tme t"),
+            "t.t:2:1: error: unknown declaration 'Tme' (did you mean TIME?)\n  Tme t\n  ^~~\n");
+  EXPECT_EQ(body_error("nw z"),
+            "t.t:2:1: error: unknown declaration 'nw' (did you mean NEW?)\n  nw z\n  ^~\n");
+  EXPECT_EQ(body_error("TSAMPLE"),
+            "t.t:2:1: error: unknown declaration 'TSAMPLE' (did you mean TSAMP?)\n  TSAMPLE\n"
+            "  ^~~~~~~\n");
+  EXPECT_EQ(body_error("INITAL"),
+            "t.t:2:1: error: unknown keyword 'INITAL' (did you mean INITIAL?)\n  INITAL\n"
+            "  ^~~~~~\n");
+  EXPECT_EQ(body_error("SORTD \" dynamics"),
+            "t.t:2:1: error: unknown keyword 'SORTD' (did you mean SORT?)\n"
+            "  SORTD \" dynamics\n  ^~~~~\n");
+  // A word and names, near no keyword.
+  EXPECT_EQ(body_error("PARAMETER k"),
+            "t.t:2:1: error: unknown declaration 'PARAMETER' (a declaration is INPUT, OUTPUT, "
+            "STATE, DER, NEW, TIME or TSAMP)\n  PARAMETER k\n  ^~~~~~~~~\n");
+  // A declaration's names may go on after a trailing comma.
+  EXPECT_EQ(body_error("STATS x,\n  y"),
+            "t.t:2:1: error: unknown declaration 'STATS' (did you mean STATE?)\n  STATS x,\n"
+            "  ^~~~~\n");
+  // Assignments, and lines with more than names, keep their messages.
+  EXPECT_EQ(body_error("states = 1"), "");
+  EXPECT_EQ(body_error("STATES x = 1"),
+            "t.t:2:8: error: expected '=' or ':' after 'STATES'\n  STATES x = 1\n         ^\n");
+  EXPECT_EQ(body_error("DERR dx 2"),
+            "t.t:2:6: error: expected '=' or ':' after 'DERR'\n  DERR dx 2\n       ^~\n");
+  EXPECT_EQ(body_error("sorts"),
+            "t.t:2:1: error: unknown keyword 'sorts' (did you mean SORT?)\n  sorts\n  ^~~~~\n");
+  EXPECT_EQ(body_error("xyz"), "t.t:2:4: error: expected '=' or ':' after 'xyz'\n  xyz\n     ^\n");
+}
+
+TEST(SystemErrors, EveryMisspeltLineIsReportedAndENDDEndsTheSystem) {
+  auto p = system_file(R"(CONTINUOUS SYSTEM kw
+STATES x
+DERR dx
+INITAL
+dx = -x
+ENDD
+discrete system d
+y = 1
+end
+)");
+  EXPECT_EQ(p.error_count, 4u);
+  EXPECT_EQ(p.errors,
+            "t.t:2:1: error: unknown declaration 'STATES' (did you mean STATE?)\n  STATES x\n"
+            "  ^~~~~~\n"
+            "t.t:3:1: error: unknown declaration 'DERR' (did you mean DER?)\n  DERR dx\n  ^~~~\n"
+            "t.t:4:1: error: unknown keyword 'INITAL' (did you mean INITIAL?)\n  INITAL\n"
+            "  ^~~~~~\n"
+            "t.t:6:1: error: unknown keyword 'ENDD' (did you mean END?)\n  ENDD\n  ^~~~\n");
+  EXPECT_EQ(dump(p.file), "discrete d\n  y = 1\n");
+}
+
 TEST(SystemErrors, OutsideSystems) {
   EXPECT_EQ(system_errors("x = 1\n"),
             "t.t:1:1: error: expected CONTINUOUS SYSTEM, DISCRETE SYSTEM or CONNECTING SYSTEM\n"

@@ -258,12 +258,17 @@ TEST(SystemFile, LineEndings) {
   }
 }
 
-TEST(SystemFile, EmptyAndCommentOnlyFiles) {
-  for (const char* text : {"", "\n\n", "\" nothing here\n  \t\n\"\n", "\r\n\r\n", "\t "}) {
-    auto p = system_file(text);
-    EXPECT_EQ(p.errors, "") << text;
+TEST(SystemFile, EmptyAndCommentOnlyFilesAreErrorsAtTheirStart) {
+  for (const char* text : {"", "\n\n", "\r\n\r\n"}) {
+    auto p = system_file(text, "e.t");
+    EXPECT_EQ(p.errors, "e.t:1:1: error: 'e.t' is empty\n  \n  ^\n") << text;
     EXPECT_TRUE(p.file.systems.empty());
   }
+  EXPECT_EQ(testing::system_errors("\t "), "t.t:1:1: error: 't.t' is empty\n    \n  ^\n");
+  auto p = system_file("\" nothing here\n  \t\n\"\n");
+  EXPECT_EQ(p.errors, "t.t:1:1: error: 't.t' holds only comments\n  \" nothing here\n  ^\n");
+  EXPECT_EQ(p.error_count, 1u);
+  EXPECT_TRUE(p.file.systems.empty());
 }
 
 TEST(SystemFile, SeveralSystemsAndEndWithComment) {
@@ -288,6 +293,24 @@ TEST(SystemFile, LooksLikeSystemFile) {
   EXPECT_FALSE(looks_like_system_file(Source("a", "")));
   EXPECT_FALSE(looks_like_system_file(Source("a", "continuousx system a\n")));
   EXPECT_FALSE(looks_like_system_file(Source("a", "\" continuous system\nplot x\n")));
+}
+
+TEST(SystemFile, FileStart) {
+  EXPECT_EQ(file_start(Source("a", kProc)), FileStart::System);
+  EXPECT_EQ(file_start(Source("a", "\r\nConnecting System x\r\n")), FileStart::System);
+  // Near CONTINUOUS, DISCRETE or CONNECTING, or any word before SYSTEM.
+  EXPECT_EQ(file_start(Source("a", "CONTINOUS SYSTEM kw\n")), FileStart::MisspeltSystem);
+  EXPECT_EQ(file_start(Source("a", "\" c\n  discrte x\n")), FileStart::MisspeltSystem);
+  EXPECT_EQ(file_start(Source("a", "continuousx system a\n")), FileStart::MisspeltSystem);
+  EXPECT_EQ(file_start(Source("a", "cont system a\n")), FileStart::MisspeltSystem);
+  EXPECT_EQ(file_start(Source("a", "")), FileStart::Empty);
+  EXPECT_EQ(file_start(Source("a", " \t\r\n\" only a comment\n\n")), FileStart::Empty);
+  // Command files, and SYSTEM only on a later line.
+  EXPECT_EQ(file_start(Source("a", "syst a b\n")), FileStart::Other);
+  EXPECT_EQ(file_start(Source("a", "MACRO m\nEND\n")), FileStart::Other);
+  EXPECT_EQ(file_start(Source("a", "plot x\nsystem\n")), FileStart::Other);
+  EXPECT_EQ(file_start(Source("a", "x = 1\n")), FileStart::Other);
+  EXPECT_EQ(file_start(Source("a", "\x01continuous system a\n")), FileStart::Other);
 }
 
 // ---- the thesis appendix -------------------------------------------------

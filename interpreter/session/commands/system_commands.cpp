@@ -126,7 +126,8 @@ void CommandRunner::syst() {
     std::string why;
     SourcePtr src = read_source_file(path.string(), why);
     if (!src) fail_arg(i, why);
-    if (!looks_like_system_file(*src))
+    // A misspelt header or an empty file is reported by the parser, at its place.
+    if (file_start(*src) == FileStart::Other)
       fail_arg(i, "'" + path.string() + "' holds no system (a system file starts with "
                                         "CONTINUOUS, DISCRETE or CONNECTING SYSTEM)");
     auto file = std::make_shared<ast::SystemFile>(parse_system_file(src, diags));
