@@ -78,6 +78,12 @@ if(CLYDE_BENCH)
   target_link_libraries(beam_bench PRIVATE clyde_session clyde_blocks benchmark::benchmark)
   add_test(NAME bench.beam COMMAND beam_bench --benchmark_min_time=0.01)
   set_tests_properties(bench.beam PROPERTIES LABELS bench)
+  # Fails when set-up or disp grows faster than linearly in the model.
+  add_executable(model_size_bench bench/model_size_bench.cpp blocks/support/random_chain.cpp)
+  target_link_libraries(model_size_bench PRIVATE clyde_session clyde_blocks clyde_test_tree
+                        benchmark::benchmark)
+  add_test(NAME bench.model_size COMMAND model_size_bench --benchmark_min_time=0.01)
+  set_tests_properties(bench.model_size PROPERTIES LABELS bench)
 endif()
 
 if(CLYDE_FUZZ)

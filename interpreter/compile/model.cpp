@@ -1,5 +1,6 @@
 #include "interpreter/compile/model.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 namespace clyde::interp {
@@ -10,11 +11,35 @@ int Model::find_system(std::string_view key) const {
   return -1;
 }
 
-std::vector<int> Model::find_variables(std::string_view key) const {
-  std::vector<int> out;
+void Model::index_variables() {
+  by_key_.clear();
   for (size_t i = 0; i < variables_.size(); ++i)
-    if (variables_[i].key == key) out.push_back(static_cast<int>(i));
-  return out;
+    by_key_[variables_[i].key].push_back(static_cast<int>(i));
+  plain_name_.assign(variables_.size(), 0);
+  for (const auto& [key, vars] : by_key_) {
+    const std::vector<int> meant = resolve_name(key);
+    if (meant.size() == 1) plain_name_[meant[0]] = 1;
+  }
+  uint32_t slots = 0;
+  for (const ModelVariable& v : variables_) slots = std::max(slots, v.slot + 1);
+  slot_begin_.assign(slots + 1, 0);
+  for (const ModelVariable& v : variables_) ++slot_begin_[v.slot + 1];
+  for (size_t s = 0; s < slots; ++s) slot_begin_[s + 1] += slot_begin_[s];
+  slot_vars_.assign(variables_.size(), -1);
+  std::vector<uint32_t> next(slot_begin_.begin(), slot_begin_.end() - 1);
+  for (size_t i = 0; i < variables_.size(); ++i)
+    slot_vars_[next[variables_[i].slot]++] = static_cast<int>(i);
+}
+
+std::vector<int> Model::find_variables(std::string_view key) const {
+  auto it = by_key_.find(key);
+  return it == by_key_.end() ? std::vector<int>{} : it->second;
+}
+
+std::span<const int> Model::variables_in_slot(uint32_t slot) const {
+  if (slot + 1 >= slot_begin_.size()) return {};
+  return std::span<const int>(slot_vars_).subspan(slot_begin_[slot],
+                                                  slot_begin_[slot + 1] - slot_begin_[slot]);
 }
 
 int Model::find_variable(std::string_view key, int system) const {
@@ -40,9 +65,7 @@ std::string Model::qualified_name(int variable) const {
 }
 
 std::string Model::display_name(int variable) const {
-  const std::vector<int> meant = resolve_name(variables_[variable].key);
-  return meant.size() == 1 && meant[0] == variable ? variables_[variable].name
-                                                    : qualified_name(variable);
+  return plain_name_[variable] ? variables_[variable].name : qualified_name(variable);
 }
 
 std::string Model::statement_place(int statement) const {
@@ -57,8 +80,8 @@ std::string Model::sorted_listing() const {
     if (!s.ast) {
       std::string written;
       for (uint32_t w : s.writes)
-        for (size_t v = 0; v < variables_.size(); ++v)
-          if (variables_[v].slot == w && variables_[v].system == s.system)
+        for (int v : variables_in_slot(w))
+          if (variables_[v].system == s.system)
             written += (written.empty() ? "" : " ") + variables_[v].name;
       return systems_[s.system]->name + ": " + written;
     }

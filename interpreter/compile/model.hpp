@@ -6,7 +6,10 @@
 
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
+#include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "interpreter/check/checked_system.hpp"
@@ -82,6 +85,9 @@ struct ModelIo {
   std::vector<int> outputs;  // the OUTPUT variables of every system
 };
 
+// The name lookups below cost O(1) each (O(k) for k variables sharing a
+// name): their indices are built once in assembly, so a command or a run
+// that names every variable stays linear in the model's size.
 class Model {
  public:
   static std::shared_ptr<const Model> assemble(std::vector<CheckedSystemPtr> systems,
@@ -103,6 +109,10 @@ class Model {
   std::string qualified_name(int variable) const;  // "theta1[ThreeLinkSys]"
   // The shortest unambiguous name: "theta1", or "x[proc]" when shared.
   std::string display_name(int variable) const;
+  // The variables stored in `slot`, ascending: one, or several where a
+  // connection made an input share the slot of what it copies (and the
+  // TIME variables of all systems).
+  std::span<const int> variables_in_slot(uint32_t slot) const;
 
   size_t slot_count() const { return initial_slots_.size(); }
   const std::vector<double>& initial_slots() const { return initial_slots_; }
@@ -142,6 +152,21 @@ class Model {
 
  private:
   friend class ModelBuilder;
+
+  // Builds the indices below, once the variables, their slots and the
+  // connections are final.
+  void index_variables();
+
+  struct KeyHash {
+    using is_transparent = void;
+    size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+  };
+  // key -> variables of that name, ascending
+  std::unordered_map<std::string, std::vector<int>, KeyHash, std::equal_to<>> by_key_;
+  std::vector<char> plain_name_;  // per variable: its bare name resolves to it alone
+  // slot -> variables, as a compressed table: slot_vars_[slot_begin_[s] .. slot_begin_[s+1])
+  std::vector<uint32_t> slot_begin_;
+  std::vector<int> slot_vars_;
 
   std::vector<CheckedSystemPtr> systems_;
   std::vector<ModelVariable> variables_;

@@ -17,6 +17,7 @@ std::shared_ptr<const Model> ModelBuilder::build() {
   if (diags_.size() != before) return nullptr;
   allocate_variables();
   collect_statements();
+  m_->index_variables();
   unconnected_inputs();
   resolve_reads();
   if (diags_.size() != before) return nullptr;

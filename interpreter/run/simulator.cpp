@@ -142,10 +142,9 @@ class Run {
         std::string bad;
         for (uint32_t w : st.writes)
           if (!std::isfinite(slots[w]))
-            for (size_t v = 0; v < m_.variables().size(); ++v)
-              if (m_.variables()[v].slot == w && m_.variables()[v].system == st.system)
-                bad += (bad.empty() ? "" : ", ") + m_.qualified_name(static_cast<int>(v)) + " = " +
-                       number(slots[w]);
+            for (int v : m_.variables_in_slot(w))
+              if (m_.variables()[v].system == st.system)
+                bad += (bad.empty() ? "" : ", ") + m_.qualified_name(v) + " = " + number(slots[w]);
         if (bad.empty()) continue;
         Diagnostic n;
         n.severity = Severity::Note;
