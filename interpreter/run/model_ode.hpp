@@ -42,6 +42,7 @@ class ModelOde final : public OdeProblem {
     }
     if (finite) return 0;
     bad_time = t;
+    bad_call = calls;
     bad_slots = st_.slots;
     return 1;  // recoverable: a smaller step may avoid it
   }
@@ -55,6 +56,7 @@ class ModelOde final : public OdeProblem {
 
   long calls = 0;
   double bad_time = std::numeric_limits<double>::quiet_NaN();
+  long bad_call = 0;  // the number of that evaluation (calls then)
   std::vector<double> bad_slots;  // the slots of the last non-finite evaluation
 
  private:

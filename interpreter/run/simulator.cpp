@@ -264,6 +264,7 @@ class Run {
       const double target = std::min(tout, tstop);
       StepStatus status = StepStatus::Stopped;
       if (integrator_) {
+        calls_before_advance_ = problem_.calls;
         status = integrator_->advance(target, tstop, t_, y_.data());
       } else {
         t_ = target;
@@ -308,20 +309,59 @@ class Run {
     }
   }
 
+  // The first value in evaluation order that is not finite in `slots`:
+  // "dx became inf" (the notes show how).
+  std::string first_non_finite(const std::vector<double>& slots) const {
+    for (int i : m_.order()) {
+      const Statement& st = m_.statements()[i];
+      for (uint32_t w : st.writes) {
+        if (std::isfinite(slots[w])) continue;
+        int v = st.variable;
+        for (int u : m_.variables_in_slot(w))
+          if (m_.variables()[u].system == st.system) {
+            v = u;
+            break;
+          }
+        if (v < 0) continue;
+        return m_.display_name(v) + " became " + number(slots[w]);
+      }
+    }
+    return "";
+  }
+
+  // What happened and where first, the statements that went wrong next, the
+  // solver's own words and code last:
+  //   values stopped being finite at t = 0.5 (dx became inf)
+  //   note: dx[pole] = inf (with t = 0.5)
+  //   note: dopri45 stopped at t = 0.5, step size 4e-16: ... (ARK_UNREC_RHSFUNC_ERR)
+  // Non-finite values count when the failing call of the solver produced
+  // them, whatever its final flag (CVODE cuts the step on each and may end
+  // with CV_TOO_MUCH_WORK or CV_CONV_FAILURE instead).
   void solver_failed() {
     const double t = integrator_->current_time();
     const double h = integrator_->current_step();
-    std::string msg = "the simulation stopped at t = " + number(t) + " (step size " + number(h) +
-                      "): " + integrator_->failure();
-    std::vector<Diagnostic> notes;
     if (interrupt_ && interrupt_->load()) {
-      msg = "interrupted at t = " + number(t);
-    } else if (!problem_.bad_slots.empty()) {
-      msg += "; values stopped being finite at t = " + number(problem_.bad_time);
-      notes = bad_value_notes(problem_.bad_slots);
+      fail("interrupted at t = " + number(t), {});
+      r_.interrupted = true;
+    } else {
+      std::string msg;
+      std::vector<Diagnostic> notes;
+      if (!problem_.bad_slots.empty() && problem_.bad_call > calls_before_advance_) {
+        msg = "values stopped being finite at t = " + number(problem_.bad_time);
+        if (std::string what = first_non_finite(problem_.bad_slots); !what.empty())
+          msg += " (" + what + ")";
+        notes = bad_value_notes(problem_.bad_slots);
+      } else {
+        msg = "the solver could not continue past t = " + number(t);
+      }
+      Diagnostic solver;
+      solver.severity = Severity::Note;
+      solver.message = std::string(method_name(settings_.method)) + " stopped at t = " +
+                       number(t) + (h != 0 ? ", step size " + number(h) : std::string()) + ": " +
+                       integrator_->failure();
+      notes.push_back(solver);
+      fail(msg, notes);
     }
-    fail(msg, notes);
-    r_.interrupted = interrupt_ && interrupt_->load();
     // Keep the point the solver reached, so the data ends where it stopped.
     if (!r_.time.empty() && t_ > r_.time.back()) record();
   }
@@ -343,6 +383,7 @@ class Run {
   std::vector<double> y_;
   double t_ = 0, t_start_ = 0, t_end_ = 0, dt_ = 0;
   std::string start_error_;  // a block refused to start
+  long calls_before_advance_ = 0;  // right-hand sides before the solver's last call
   Results r_;
 };
 

@@ -6,7 +6,10 @@
 // of the right-hand side as fatal, a positive one included: the step is not
 // retried. A positive return from a stage gives ARK_UNREC_RHSFUNC_ERR, any
 // return from the end-of-step evaluation (and a negative one from a stage)
-// ARK_RHSFUNC_FAIL. Only CVODE (bdf, adams) cuts the step and retries.
+// ARK_RHSFUNC_FAIL. CVODE (bdf, adams) cuts the step and retries itself; for
+// the adaptive methods here SundialsIntegrator::advance() retries with
+// smaller steps (ERKStepReset, ERKStepSetMaxStep). The fixed-step methods
+// keep their step: it is the user's choice.
 #include "interpreter/solvers/arkode_integrator.hpp"
 
 #include <arkode/arkode_butcher.h>
@@ -16,6 +19,7 @@
 #include <stdexcept>
 
 #include "interpreter/solvers/sundials_integrator.hpp"
+#include "interpreter/text/number_format.hpp"
 
 namespace clyde::interp {
 
@@ -144,12 +148,20 @@ class ArkodeIntegrator final : public sundials::SundialsIntegrator {
     return s;
   }
 
-  const char* wording(int flag) const override {
-    if (flag == ARK_UNREC_RHSFUNC_ERR)
-      return "the right-hand side failed recoverably, but explicit Runge-Kutta "
-             "methods cannot retry a step";
-    return nullptr;
+  std::string wording(int flag) const override {
+    if (!recoverable(flag)) return "";
+    if (retried_step() > 0)
+      return "the right-hand side failed recoverably, also with steps down to " +
+             format_number(retried_step(), 10);
+    if (is_fixed_step(settings_.method))
+      return "the right-hand side failed recoverably, and a fixed-step method keeps its step";
+    return "the right-hand side failed recoverably";
   }
+
+  bool needs_retries() const override { return !is_fixed_step(settings_.method); }
+  int reset(double t0) override { return ERKStepReset(mem_.get(), t0, y_.get()); }
+  int set_max_step(double h) override { return ERKStepSetMaxStep(mem_.get(), h); }
+  int set_init_step(double h) override { return ERKStepSetInitStep(mem_.get(), h); }
 
   sundials::SolverMem<ERKStepFree> mem_;
 };

@@ -74,6 +74,8 @@ int SundialsIntegrator::rhs_callback(double t, N_Vector y, N_Vector ydot,
   try {
     double* d = N_VGetArrayPointer(ydot);
     int flag = me->problem_.rhs(t, N_VGetArrayPointer(y), d);
+    me->last_rhs_return_ = flag;
+    if (flag > 0) me->bad_rhs_t_ = t;
     if (flag != 0) return flag;
     // A NaN or infinite derivative is a failure, and a recoverable one: it
     // usually comes from a step that overshot into where the model is
@@ -85,6 +87,8 @@ int SundialsIntegrator::rhs_callback(double t, N_Vector y, N_Vector ydot,
         if (me->callback_error_.empty())
           me->callback_error_ = "the derivative of state " + std::to_string(i + 1) +
                                 " was " + number(d[i]) + " at t = " + number(t);
+        me->last_rhs_return_ = 1;
+        me->bad_rhs_t_ = t;
         return 1;
       }
     }
@@ -94,6 +98,7 @@ int SundialsIntegrator::rhs_callback(double t, N_Vector y, N_Vector ydot,
   } catch (...) {
     me->callback_error_ = "the right-hand side threw an exception";
   }
+  me->last_rhs_return_ = -1;
   return -1;
 }
 
@@ -147,6 +152,7 @@ StepStatus SundialsIntegrator::advance(double tout, double tstop, double& t,
   failure_.clear();
   at_root_ = false;
   tout_ = tout;
+  retried_step_ = 0;
   auto give_last = [&] {
     t = t_last_;
     std::copy(y_last_.begin(), y_last_.end(), y);
@@ -183,6 +189,7 @@ StepStatus SundialsIntegrator::advance(double tout, double tstop, double& t,
 
   double tret = t_last_;
   int flag = solve(tout, tret);
+  if (flag < 0 && recoverable(flag) && needs_retries()) flag = retry(tout, tstop, tret, flag);
   const double* sol = N_VGetArrayPointer(y_.get());
   auto deliver = [&](double at, const double* state, StepStatus status) {
     t = t_last_ = at;
@@ -231,6 +238,65 @@ StepStatus SundialsIntegrator::advance(double tout, double tstop, double& t,
       // No other non-negative flag is documented for CVode/ERKStepEvolve.
       return deliver(tout, sol, reached_or_stopped());
   }
+}
+
+// A right-hand side that returned > 0 (a NaN or infinite derivative): a
+// smaller step may avoid it. ERKStep reports a stage's as
+// ARK_UNREC_RHSFUNC_ERR and the end-of-step evaluation's as ARK_RHSFUNC_FAIL.
+bool SundialsIntegrator::recoverable(int flag) const {
+  return last_rhs_return_ > 0 && (flag == -11 || flag == -8);
+}
+
+// What CVODE does itself: after a recoverable failure, go back to the last
+// point handed out (ERKStep tells neither the time nor the state of its last
+// good step) and cross the place with steps of at most half the failed one
+// (a quarter, ... while it fails there again), then go on with the usual
+// steps. Bounded: kMaxHalvings tries at one place, each of at most
+// kRetrySteps steps (and a twentieth of max_steps, which a try must not
+// exhaust: the failure reported is then still the one at the place).
+int SundialsIntegrator::retry(double tout, double tstop, double& tret, int flag) {
+  constexpr int kMaxHalvings = 10, kMaxTries = 50;
+  const double retry_steps =
+      std::min(2000.0, settings_.max_steps > 0 ? settings_.max_steps / 20.0 : 2000.0);
+  const double usual = settings_.step > 0 ? settings_.step : 0;
+  // The step that failed; when the solver reports none (the initial step's
+  // estimate failed, or the end-of-step evaluation), the last good one, or
+  // the distance to where the right-hand side failed.
+  auto failed_step = [&] {
+    double h = std::abs(current_step());
+    if (!(h > 0)) h = std::abs(counters().last_step);
+    if (!(h > 0)) h = std::abs(bad_rhs_t_ - solver_time());
+    return h;
+  };
+  auto past = [&](double h) { return std::max(solver_time(), bad_rhs_t_) + h; };
+  double limit = failed_step();
+  double reach = past(limit);  // past where the failed step went
+  for (int halvings = 0, tries = 0;
+       halvings < kMaxHalvings && tries < kMaxTries && flag < 0 && recoverable(flag);
+       ++halvings, ++tries) {
+    limit /= 2;
+    if (!(limit > 0) || !((reach - t_last_) / limit <= retry_steps)) break;
+    std::copy(y_last_.begin(), y_last_.end(), N_VGetArrayPointer(y_.get()));
+    if (set_init_step(limit) < 0 || reset(t_last_) < 0 || set_max_step(limit) < 0) break;
+    retried_step_ = limit;
+    const double stop = std::min(reach, tstop);
+    if (set_stop_time(stop) < 0) break;
+    flag = solve(tout, tret);
+    if (flag == kTstopReturn && stop < tstop) {
+      // Across: the usual steps again, up to the real stop time.
+      if (set_max_step(usual) < 0 || set_stop_time(tstop) < 0) break;
+      flag = solve(tout, tret);
+      if (flag < 0 && recoverable(flag) && solver_time() > reach) {
+        // A new place further on: halve again from the step that failed there.
+        limit = failed_step();
+        reach = past(limit);
+        halvings = -1;
+      }
+    }
+  }
+  set_max_step(usual);
+  set_init_step(0);  // estimated again at the next start
+  return flag;
 }
 
 StepStatus SundialsIntegrator::fail(std::string what) {
@@ -310,7 +376,7 @@ std::string SundialsIntegrator::describe(int flag) const {
                                   : "the solver said: " + trimmed(first_error_);
       break;
   }
-  if (const char* own = wording(flag)) what = own;
+  if (std::string own = wording(flag); !own.empty()) what = own;
   if (!callback_error_.empty()) what += "; " + callback_error_;
   // The caller reports the time (current_time()) and step itself.
   return what + " (" + flag_name(flag) + ")";

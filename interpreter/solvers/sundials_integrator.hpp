@@ -98,8 +98,22 @@ class SundialsIntegrator : public Integrator {
   virtual double solver_time() const = 0;  // the solver's internal time
   virtual Counters counters() const = 0;
   virtual std::string flag_name(int flag) const = 0;
-  // A solver's own wording for a flag, or nullptr for the shared one.
-  virtual const char* wording(int /*flag*/) const { return nullptr; }
+  // A solver's own wording for a flag, or "" for the shared one.
+  virtual std::string wording(int /*flag*/) const { return ""; }
+
+  // A solver that cannot retry a step whose right-hand side failed
+  // recoverably (ERKStep) says so here, and advance() retries for it with
+  // smaller steps, through the two hooks below.
+  virtual bool needs_retries() const { return false; }
+  // Like reinit(), but keeping the counters.
+  virtual int reset(double t0) { return reinit(t0); }
+  virtual int set_max_step(double /*h*/) { return 0; }
+  virtual int set_init_step(double /*h*/) { return 0; }  // 0: estimated
+  // The smallest step the last retries tried (0: none was tried).
+  double retried_step() const { return retried_step_; }
+  // Whether `flag` reports a right-hand side that returned > 0 (a NaN or
+  // infinite derivative), which a smaller step may avoid.
+  bool recoverable(int flag) const;
 
   // For constructors: a failed set-up call becomes an exception naming the
   // call and carrying SUNDIALS' captured message.
@@ -115,6 +129,7 @@ class SundialsIntegrator : public Integrator {
  private:
   StepStatus fail(std::string what);
   std::string describe(int flag) const;
+  int retry(double tout, double tstop, double& tret, int flag);
 
   bool started_ = false;
   long restarts_ = 0;
@@ -126,6 +141,9 @@ class SundialsIntegrator : public Integrator {
   bool at_root_ = false;
   std::string first_error_;  // of the current advance() call
   std::string callback_error_;  // from a callback: an exception, a NaN
+  int last_rhs_return_ = 0;     // of the right-hand side's last call
+  double bad_rhs_t_ = 0;        // time of its last recoverable failure
+  double retried_step_ = 0;
   std::string failure_;
 };
 

@@ -274,5 +274,64 @@ END
   EXPECT_EQ(session().results(), nullptr);  // a run refused at the start is not kept
 }
 
+// x' = 1/(t - 0.5): the derivative is infinite at t = 0.5, and no step gets
+// past. The failure says what happened and where first, the statement next,
+// the solver's own words and code last, for every kind of solver: CVODE cuts
+// its step to nothing and ends with CV_TOO_MUCH_WORK, ERKStep with
+// ARK_UNREC_RHSFUNC_ERR, and both times the infinite value leads.
+constexpr const char* kPole = R"(CONTINUOUS SYSTEM pole
+STATE x
+DER dx
+TIME t
+dx = 1/(t - 0.5)
+END
+)";
+
+TEST_F(Simulation, ASolverFailureLeadsWithWhatHappenedAndEndsWithTheSolversCode) {
+  write("pole.t", kPole);
+  for (const char* method : {"bdf", "adams", "dopri45", "rkf45", "rk4"}) {
+    EXPECT_FALSE(run(std::string("syst pole\nalgor ") + method + "\nsimu 0 1 0.1")) << method;
+    const std::string e = err();
+    EXPECT_EQ(e.rfind("cmd:3:1: error: simulation failed: values stopped being finite at t = 0.5 "
+                      "(dx became inf); the results up to there are kept\n"
+                      "  simu 0 1 0.1\n"
+                      "  ^~~~\n"
+                      "pole.t:5:1: note: dx[pole] = inf (with t = 0.5)\n"
+                      "  dx = 1/(t - 0.5)\n"
+                      "  ^~\n"
+                      "note: " + std::string(method) + " stopped at t = 0.5",
+                      0),
+              0u)
+        << e;
+    const std::string code = std::string(method)[0] == 'b' || std::string(method)[0] == 'a'
+                                 ? "(CV_TOO_MUCH_WORK)\n"
+                                 : "(ARK_UNREC_RHSFUNC_ERR)\n";
+    ASSERT_GE(e.size(), code.size());
+    EXPECT_EQ(e.substr(e.size() - code.size()), code) << e;
+    EXPECT_EQ(e.find("the simulation stopped"), std::string::npos) << e;
+  }
+}
+
+// A failure with nothing non-finite in the failing stretch names the time
+// the solver could not get past, and does not blame values.
+TEST_F(Simulation, AFailureWithoutNonFiniteValuesSaysWhereTheSolverStopped) {
+  write("stiff.t", R"(CONTINUOUS SYSTEM stiff
+STATE x
+DER dx
+TIME t
+dx = -1e7*(x - cos(t))
+x: 0
+END
+)");
+  EXPECT_FALSE(run("syst stiff\nalgor dopri45\nsimu 0 1 0.5"));
+  const std::string e = err();
+  EXPECT_EQ(e.rfind("cmd:3:1: error: simulation failed: the solver could not continue past t = ", 0),
+            0u)
+      << e;
+  EXPECT_EQ(e.find("finite"), std::string::npos) << e;
+  EXPECT_NE(e.find("note: dopri45 stopped at t = "), std::string::npos) << e;
+  EXPECT_NE(e.find("steps without reaching t = 0.5 (ARK_TOO_MUCH_WORK)\n"), std::string::npos) << e;
+}
+
 }  // namespace
 }  // namespace clyde::test

@@ -565,9 +565,11 @@ TEST(IntegratorFailure, RightHandSideFailuresAreReportedQuietly) {
   }
 }
 
-// A single recoverable failure: CVODE cuts the step and carries on; ERKStep
-// (SUNDIALS 6.4) cannot retry a step and stops.
-TEST(IntegratorFailure, OnlyCvodeRetriesRecoverableFailures) {
+// A single recoverable failure: CVODE cuts the step and carries on, and so
+// (retried by SundialsIntegrator, since ERKStep in SUNDIALS 6.4 cannot) do
+// the adaptive Runge-Kutta methods; the fixed-step ones keep their step and
+// stop.
+TEST(IntegratorFailure, AdaptiveMethodsRetryRecoverableFailures) {
   struct Once : OdeProblem {
     bool failed = false;
     int rhs(double t, const double* y, double* ydot) override {
@@ -580,16 +582,18 @@ TEST(IntegratorFailure, OnlyCvodeRetriesRecoverableFailures) {
     }
     int roots(double, const double*, double*) override { return 0; }
   };
-  for (Method m : {Method::Bdf, Method::Adams}) {
+  for (Method m : {Method::Bdf, Method::Adams, Method::Dopri45, Method::Rkf45}) {
     Once p;
     auto in = Integrator::create(settings_for(m, 1e-8), p, 1, 0);
     double y = 1, t = 0;
     in->start(0, &y);
-    ASSERT_EQ(in->advance(1, 1, t, &y), StepStatus::Stopped) << in->failure();
+    testing::internal::CaptureStderr();
+    ASSERT_EQ(in->advance(1, 1, t, &y), StepStatus::Stopped) << name(m) << ": " << in->failure();
+    EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
     EXPECT_TRUE(p.failed);
-    EXPECT_NEAR(y, std::exp(-1.0), 1e-6);
+    EXPECT_NEAR(y, std::exp(-1.0), 1e-6) << name(m);
   }
-  for (Method m : {Method::Dopri45, Method::Rkf45, Method::Rk4, Method::Euler}) {
+  for (Method m : {Method::Rk4, Method::Euler}) {
     Once p;
     auto in = Integrator::create(settings_for(m, 1e-8, 0.01), p, 1, 0);
     double y = 1, t = 0;
@@ -605,6 +609,36 @@ TEST(IntegratorFailure, OnlyCvodeRetriesRecoverableFailures) {
                                                     : "(ARK_UNREC_RHSFUNC_ERR)"),
               std::string::npos)
         << in->failure();
+    EXPECT_NE(in->failure().find("a fixed-step method keeps its step"), std::string::npos)
+        << in->failure();
+  }
+}
+
+// y' = -y, whose right-hand side is NaN farther than 1e-4 from the solution
+// exp(-t): only the stages of a long step reach there, and a shorter step
+// gets past. At a loose tolerance the adaptive methods try long steps again
+// and again; each time they are retried shorter, and the run completes.
+TEST(IntegratorFailure, ARegionOnlyLongStepsReachIsCrossedWithShorterOnes) {
+  struct Fenced : OdeProblem {
+    long bad = 0;
+    int rhs(double t, const double* y, double* ydot) override {
+      ydot[0] = std::abs(y[0] - std::exp(-t)) > 1e-4 ? std::nan("") : -y[0];
+      bad += std::isnan(ydot[0]);
+      return 0;
+    }
+    int roots(double, const double*, double*) override { return 0; }
+  };
+  for (Method m : {Method::Dopri45, Method::Rkf45}) {
+    Fenced p;
+    auto in = Integrator::create(settings_for(m, 1e-3), p, 1, 0);
+    double y = 1, t = 0;
+    in->start(0, &y);
+    testing::internal::CaptureStderr();
+    ASSERT_EQ(in->advance(5, 5, t, &y), StepStatus::Stopped) << name(m) << ": " << in->failure();
+    EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+    EXPECT_GT(p.bad, 0) << name(m);  // the fence was reached, and crossed
+    EXPECT_NEAR(y, std::exp(-5.0), 1e-4) << name(m);
+    EXPECT_GT(in->stats().steps, 0);
   }
 }
 
