@@ -15,10 +15,21 @@ void Model::index_variables() {
   by_key_.clear();
   for (size_t i = 0; i < variables_.size(); ++i)
     by_key_[variables_[i].key].push_back(static_cast<int>(i));
+  // resolve_name() without its vectors: a name means one variable when one
+  // of them is not a connected input (or, all being connected, one is
+  // named), or when all it could mean are TIME variables (the first).
   plain_name_.assign(variables_.size(), 0);
   for (const auto& [key, vars] : by_key_) {
-    const std::vector<int> meant = resolve_name(key);
-    if (meant.size() == 1) plain_name_[meant[0]] = 1;
+    int primary = 0, first_primary = -1;
+    for (int v : vars)
+      if (!variables_[v].connected && primary++ == 0) first_primary = v;
+    const bool use_primary = primary > 0;
+    bool all_time = true;
+    for (int v : vars)
+      if ((!use_primary || !variables_[v].connected) && variables_[v].kind != VarKind::Time)
+        all_time = false;
+    const size_t meant = use_primary ? static_cast<size_t>(primary) : vars.size();
+    if (meant == 1 || all_time) plain_name_[use_primary ? first_primary : vars[0]] = 1;
   }
   uint32_t slots = 0;
   for (const ModelVariable& v : variables_) slots = std::max(slots, v.slot + 1);
