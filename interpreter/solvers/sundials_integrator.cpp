@@ -249,7 +249,7 @@ bool SundialsIntegrator::recoverable(int flag) const {
 
 // What CVODE does itself: after a recoverable failure, go back to the last
 // point handed out (ERKStep tells neither the time nor the state of its last
-// good step) and cross the place with steps of at most half the failed one
+// good step), or to the end of the last place crossed, and cross the place with steps of at most half the failed one
 // (a quarter, ... while it fails there again), then go on with the usual
 // steps. Bounded: kMaxHalvings tries at one place, each of at most
 // kRetrySteps steps (and a twentieth of max_steps, which a try must not
@@ -271,19 +271,26 @@ int SundialsIntegrator::retry(double tout, double tstop, double& tret, int flag)
   auto past = [&](double h) { return std::max(solver_time(), bad_rhs_t_) + h; };
   double limit = failed_step();
   double reach = past(limit);  // past where the failed step went
+  // Where a try starts: the last point handed out, later the end of the
+  // last crossing.
+  double t_from = t_last_;
+  std::vector<double> y_from = y_last_;
   for (int halvings = 0, tries = 0;
        halvings < kMaxHalvings && tries < kMaxTries && flag < 0 && recoverable(flag);
        ++halvings, ++tries) {
     limit /= 2;
-    if (!(limit > 0) || !((reach - t_last_) / limit <= retry_steps)) break;
-    std::copy(y_last_.begin(), y_last_.end(), N_VGetArrayPointer(y_.get()));
-    if (set_init_step(limit) < 0 || reset(t_last_) < 0 || set_max_step(limit) < 0) break;
+    if (!(limit > 0) || !((reach - t_from) / limit <= retry_steps)) break;
+    std::copy(y_from.begin(), y_from.end(), N_VGetArrayPointer(y_.get()));
+    if (set_init_step(limit) < 0 || reset(t_from) < 0 || set_max_step(limit) < 0) break;
     retried_step_ = limit;
     const double stop = std::min(reach, tstop);
     if (set_stop_time(stop) < 0) break;
     flag = solve(tout, tret);
     if (flag == kTstopReturn && stop < tstop) {
       // Across: the usual steps again, up to the real stop time.
+      t_from = tret;
+      const double* y = N_VGetArrayPointer(y_.get());
+      std::copy(y, y + n_states_, y_from.begin());
       if (set_max_step(usual) < 0 || set_stop_time(tstop) < 0) break;
       flag = solve(tout, tret);
       if (flag < 0 && recoverable(flag) && solver_time() > reach) {
