@@ -9,7 +9,10 @@
 // ARK_RHSFUNC_FAIL. CVODE (bdf, adams) cuts the step and retries itself; for
 // the adaptive methods here SundialsIntegrator::advance() retries with
 // smaller steps (ERKStepReset, ERKStepSetMaxStep). The fixed-step methods
-// keep their step: it is the user's choice.
+// keep their step: without an error test, smaller steps that get past a
+// place cannot tell a region the long step jumped into from a singularity
+// they stepped over (rk4 retried so crosses the pole of x' = 1/(t - 0.5)
+// and goes on with x = -5e13).
 #include "interpreter/solvers/arkode_integrator.hpp"
 
 #include <arkode/arkode_butcher.h>
