@@ -14,8 +14,6 @@ std::string lower(std::string_view s) {
   return out;
 }
 
-bool contains(const std::vector<int>& v, int x) { return std::find(v.begin(), v.end(), x) != v.end(); }
-
 }  // namespace
 
 int Block::find(std::string_view name) const {
@@ -74,7 +72,10 @@ int Block::declare_output(OutputDecl d) {
                      .unit = std::move(d.unit), .doc = std::move(d.doc),
                      .depends_on = std::move(d.depends_on.inputs)});
   // "Every input" is resolved when a unit writes the output, after the inputs are declared.
-  if (d.depends_on.all_inputs) on_all_inputs_.push_back(v);
+  if (d.depends_on.all_inputs) {
+    on_all_inputs_.resize(variables_.size(), 0);
+    on_all_inputs_[static_cast<size_t>(v)] = 1;
+  }
   return v;
 }
 
@@ -88,15 +89,19 @@ int Block::declare_time() {
 }
 
 int Block::declare_unit(std::vector<int> writes) {
+  // Linear in the block's size (an arm of 128 links has 18 thousand variables).
   const std::vector<int> all = inputs();
   std::vector<int> reads;
+  std::vector<char> seen(variables_.size(), 0);
   auto read = [&](int v) {
-    if (!contains(reads, v)) reads.push_back(v);
+    if (!seen[static_cast<size_t>(v)]) reads.push_back(v);
+    seen[static_cast<size_t>(v)] = 1;
   };
   for (int w : writes) {
     BlockVariable& v = variables_[static_cast<size_t>(w)];
     if (v.kind == BlockVarKind::Output) {
-      if (contains(on_all_inputs_, w)) v.depends_on = all;
+      if (static_cast<size_t>(w) < on_all_inputs_.size() && on_all_inputs_[static_cast<size_t>(w)])
+        v.depends_on = all;
       for (int in : v.depends_on) read(in);
     } else {
       // A derivative or an auxiliary may need any input.

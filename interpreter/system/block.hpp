@@ -82,7 +82,7 @@ class Block {
 
   std::vector<BlockVariable> variables_;
   std::vector<BlockUnit> units_;
-  std::vector<int> on_all_inputs_;  // outputs declared without depends_on
+  std::vector<char> on_all_inputs_;  // per variable: an output declared without depends_on
 };
 
 // Ways a block's declarations contradict themselves: an output, derivative
