@@ -105,3 +105,18 @@ if(TARGET repl_tests)
     LINE_READER_DEMO="$<TARGET_FILE:line_reader_demo>")
   add_dependencies(repl_tests clyde line_reader_demo)
 endif()
+
+# The rooms' walls (cmake/clyde_room.cmake): with the include path of the
+# compile room, its own and its dependencies' headers compile, and an
+# include of the session, which depends on it, does not.
+set(compile_room_includes "$<TARGET_PROPERTY:clyde_compile,INTERFACE_INCLUDE_DIRECTORIES>")
+foreach(probe IN ITEMS compile_sees_its_own compile_cannot_see_session)
+  add_test(NAME layering.${probe}
+           COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only
+                   "-I$<JOIN:${compile_room_includes},;-I>"
+                   ${CMAKE_CURRENT_SOURCE_DIR}/layering/${probe}.cpp
+           COMMAND_EXPAND_LISTS)
+  set_tests_properties(layering.${probe} PROPERTIES LABELS layering)
+endforeach()
+set_tests_properties(layering.compile_cannot_see_session PROPERTIES
+  PASS_REGULAR_EXPRESSION "interpreter/session/session.hpp: No such file")
