@@ -5,7 +5,8 @@
 " eigenfrequency of the chain linearised about the straight pose, and the
 " frequency of the end point's transient after release under gravity
 " (mean crossings and spectral peak). The cantilever's first natural
-" frequency is 3.515/L^2 sqrt(EI/rho); the thesis reads 114.8, 91.4, 120.7
+" frequency is 3.5160/L^2 sqrt(EI/rho) (1.87510 squared, the first root of
+" cos(b) cosh(b) = -1; the thesis rounds it to 3.515); the thesis reads 114.8, 91.4, 120.7
 " and 123.8 rad/s off its Figs. 5.3-5.6.
 " Then n = 2 ... 64: the linearised frequency converges to the cantilever's,
 " and the transients of n = 8 ... 64 confirm it. Those beams are stiff (their
@@ -14,7 +15,7 @@
 " the first mode, which moves its frequency by 2.5e-5 relative), under bdf,
 " which can then step over the stiff modes once they have died out.
 MACRO ch5
-write 'cantilever, first natural frequency:' 3.515/0.6^2*sqrt(200e9*0.01^3*0.02/12/1.56) 'rad/s'
+write 'cantilever, first natural frequency:' 3.5160/0.6^2*sqrt(200e9*0.01^3*0.02/12/1.56) 'rad/s'
 write 'n = 2, eq. 4-38 (thesis: k = 1666 N m, 114.8 rad/s)'
 beam_case 2 4-38 n2
 write 'n = 2, eq. 4-38a (thesis: k = 1111 N m, 91.4 rad/s)'

@@ -259,9 +259,20 @@ TEST_F(NativeBlocks, SpringBeamTransientOscillatesAtTheLinearisedFrequency) {
 }
 
 TEST_F(NativeBlocks, SpringBeamFrequencyConvergesToTheCantilever) {
-  // Section 5.3: omega_1 = 3.515/L^2 sqrt(EI/rho) = 142.7 rad/s.
-  const double cantilever = 3.515 / (kL * kL) * std::sqrt(kEI / kRho);
-  EXPECT_NEAR(cantilever, 142.7, 0.05);
+  // Section 5.3: omega_1 = (beta1 L)^2 / L^2 sqrt(EI/rho), beta1 L the first
+  // root of cos(b) cosh(b) = -1 (1.87510, squared 3.5160; the thesis rounds
+  // it to 3.515), found here by bisection rather than quoted.
+  double lo = 1, hi = 2.5;
+  for (int i = 0; i < 200; ++i) {
+    const double mid = (lo + hi) / 2;
+    if ((std::cos(lo) * std::cosh(lo) + 1) * (std::cos(mid) * std::cosh(mid) + 1) <= 0)
+      hi = mid;
+    else
+      lo = mid;
+  }
+  EXPECT_NEAR(lo * lo, 3.5160, 5e-5);
+  const double cantilever = lo * lo / (kL * kL) * std::sqrt(kEI / kRho);
+  EXPECT_NEAR(cantilever, 142.77, 0.005);
   double previous = 0;
   for (int n : {1, 2, 3, 4, 8, 16, 32, 64}) {
     ASSERT_TRUE(run("syst springbeam(" + std::to_string(n) + ")\nstore ey\nsimu 0 1e-6 1e-6"))
