@@ -98,7 +98,7 @@ clyde_test_folder(blocks blocks clyde_blocks clyde_test_support)
 # libutil): line_reader_demo reads lines with LineReader and echoes them.
 add_executable(line_reader_demo interpreter/repl/line_reader_demo.cpp)
 target_link_libraries(line_reader_demo PRIVATE clyde_repl)
-clyde_test_folder(repl interpreter/repl clyde_repl util)
+clyde_test_folder(repl interpreter/repl clyde_repl clyde_blocks util)
 if(TARGET repl_tests)
   target_compile_definitions(repl_tests PRIVATE
     CLYDE_BINARY="$<TARGET_FILE:clyde>"

@@ -1,18 +1,34 @@
 #include "interpreter/repl/completion.hpp"
 
-#include "interpreter/compile/model.hpp"
-
 #include <algorithm>
+#include <filesystem>
 
-#include "interpreter/system/block.hpp"
-#include "interpreter/session/command_table.hpp"
+#include "interpreter/compile/model.hpp"
 #include "interpreter/repl/line_reader.hpp"
+#include "interpreter/session/command_table.hpp"
+#include "interpreter/solvers/integrator.hpp"
+#include "interpreter/system/block.hpp"
 
 namespace clyde::interp {
 namespace {
 
 bool starts_with(const std::string& name, const std::string& prefix) {
   return name.size() >= prefix.size() && ast::lower(name.substr(0, prefix.size())) == ast::lower(prefix);
+}
+
+// System and macro files (NAME.t) in the search path's directories other
+// than the current one (whose files the file-name completion lists), as
+// `syst` and a macro call name them: without the directory and the .t.
+std::vector<std::string> files_on_path(const Session& session) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> out;
+  for (const fs::path& dir : session.search_path()) {
+    if (dir == ".") continue;
+    std::error_code ec;
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+      if (it->path().extension() == ".t") out.push_back(it->path().stem().string());
+  }
+  return out;
 }
 
 }  // namespace
@@ -32,6 +48,7 @@ std::vector<std::string> complete(const Session& session, const std::string& lin
     for (const CommandInfo& c : command_table()) add(std::string(c.name));
     add("macro");
     for (const std::string& m : session.macro_names()) add(m);
+    for (const std::string& m : files_on_path(session)) add(m);
     return out;
   }
   if (start > 0 && line[start - 1] == '[') {  // x[sys: the loaded systems
@@ -45,10 +62,19 @@ std::vector<std::string> complete(const Session& session, const std::string& lin
                      verb == "get" || verb == "save" || verb == "import" || quoted;
   if (verb == "help") {
     for (const CommandInfo& c : command_table()) add(std::string(c.name));
+    for (const std::string& b : block_type_names()) add(b);
     return out;
   }
-  if (verb == "syst")
+  if (verb == "algor") {
+    for (std::string_view m : method_names()) add(std::string(m));
+    return out;
+  }
+  if (verb == "syst") {
     for (const std::string& b : block_type_names()) add(b);
+    for (const std::string& f : files_on_path(session)) add(f);
+  }
+  if (verb == "simu") add("cont");
+  if (verb == "list") add("sorted");
   if (!files && session.model())
     for (const ModelVariable& v : session.model()->variables()) add(v.name);
   if (verb == "disp") {
