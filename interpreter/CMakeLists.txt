@@ -4,7 +4,7 @@
 set(I interpreter)
 
 # Messages: suggestions for misspelt names, lists, numbers as text.
-clyde_room(clyde_text ${I}/text SOURCES text/suggest.cpp text/number_format.cpp)
+clyde_room(clyde_text ${I}/text SOURCES text/suggest.cpp text/number_format.cpp PRIVATE clyde_lang)
 
 # The native-block interface: all that blocks/ may see of the interpreter.
 clyde_room(clyde_system ${I}/system

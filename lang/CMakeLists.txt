@@ -2,7 +2,7 @@
 # Threads: deeply nested input is parsed on a thread with a large stack.
 find_package(Threads REQUIRED)
 clyde_room(clyde_lang lang
-  SOURCES source.cpp diagnostics.cpp ast.cpp grammar_common.cpp x3_ast.cpp
+  SOURCES source.cpp diagnostics.cpp edit_distance.cpp ast.cpp grammar_common.cpp x3_ast.cpp
           expression_grammar.cpp system_grammar.cpp command_grammar.cpp
           command_forms_grammar.cpp argument_grammar.cpp
   PUBLIC Boost::headers PRIVATE Threads::Threads)

@@ -7,6 +7,8 @@
 
 #include <pthread.h>
 
+#include "lang/edit_distance.hpp"
+
 #include "lang/ast.hpp"
 
 namespace clyde::detail {
@@ -86,29 +88,6 @@ bool is_structural_keyword(std::string_view word) {
     if (equal_lower(word, k)) return false;
   return true;
 }
-
-namespace {
-
-char lower(char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; }
-
-// Levenshtein distance, case-insensitive, one row at a time.
-size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diag = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t up = row[j];
-      const bool same = lower(a[i - 1]) == lower(b[j - 1]);
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (same ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
-
-}  // namespace
 
 std::string_view nearest_keyword(std::string_view typed,
                                  std::initializer_list<std::string_view> words) {

@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include "blocks/arm/dynamics.hpp"
+#include "tests/bench/loglog_fit.hpp"
 #include "tests/blocks/support/random_chain.hpp"
 
 namespace {
@@ -85,16 +86,10 @@ class FitReporter : public benchmark::ConsoleReporter {
 
 // Slope of log t against log n over n >= 8.
 double exponent(const std::map<int, double>& t) {
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  int k = 0;
-  for (const auto& [n, time] : t) {
-    if (n < 8) continue;
-    const double x = std::log(n), y = std::log(time);
-    sx += x, sy += y, sxx += x * x, sxy += x * y;
-    ++k;
-  }
-  if (k < 2) return std::nan("");
-  return (k * sxy - sx * sy) / (k * sxx - sx * sx);
+  std::vector<std::pair<double, double>> points;
+  for (const auto& [n, time] : t)
+    if (n >= 8) points.emplace_back(n, time);
+  return clyde::bench::loglog_slope(points);
 }
 
 }  // namespace

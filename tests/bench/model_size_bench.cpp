@@ -24,6 +24,7 @@
 #include "blocks/registry.hpp"
 #include "interpreter/compile/model.hpp"
 #include "interpreter/session/session.hpp"
+#include "tests/bench/loglog_fit.hpp"
 #include "tests/blocks/support/random_chain.hpp"
 
 namespace {
@@ -113,15 +114,9 @@ class GrowthReporter : public benchmark::ConsoleReporter {
 
 // Slope of log time against log variables (least squares).
 double exponent(const std::map<int, std::pair<double, double>>& p) {
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  int k = 0;
-  for (const auto& [n, vt] : p) {
-    const double x = std::log(vt.first), y = std::log(vt.second);
-    sx += x, sy += y, sxx += x * x, sxy += x * y;
-    ++k;
-  }
-  if (k < 2) return std::nan("");
-  return (k * sxy - sx * sy) / (k * sxx - sx * sx);
+  std::vector<std::pair<double, double>> points;
+  for (const auto& [n, vt] : p) points.push_back(vt);
+  return clyde::bench::loglog_slope(points);
 }
 
 }  // namespace

@@ -28,8 +28,13 @@ class Completion : public ::testing::Test {
     std::ofstream(lib_ / "ThreeLinkSys.t") << "\" a system\n";
     std::ofstream(lib_ / "notes.txt") << "not a system\n";
     setenv("CLYDE_PATH", lib_.string().c_str(), 1);
+    // An empty current directory, whose files the file-name completion would list.
+    fs::create_directories(lib_ / "here");
+    old_cwd_ = fs::current_path();
+    fs::current_path(lib_ / "here");
   }
   void TearDown() override {
+    fs::current_path(old_cwd_);
     unsetenv("CLYDE_PATH");
     fs::remove_all(lib_);
   }
@@ -42,7 +47,7 @@ class Completion : public ::testing::Test {
 
   std::ostringstream out_, err_;
   interp::Session session_{out_, err_};
-  fs::path lib_;
+  fs::path lib_, old_cwd_;
 };
 
 TEST_F(Completion, AlgorOffersTheMethods) {
