@@ -1,5 +1,7 @@
 #include "interpreter/system/block_doc.hpp"
 
+#include "interpreter/text/number_format.hpp"
+
 #include <algorithm>
 #include <cctype>
 
@@ -163,14 +165,14 @@ std::vector<DocTable> block_tables(const Block& block) {
   for (const BlockVariable& v : block.variables()) {
     switch (v.kind) {
       case BlockVarKind::Parameter:
-        params.add(v.name, {or_dash(v.unit), number_text(v.value), or_dash(range_text(v.range)), v.doc});
+        params.add(v.name, {or_dash(v.unit), format_number(v.value, 10), or_dash(range_text(v.range)), v.doc});
         break;
       case BlockVarKind::Input:
-        inputs.add(v.name, {or_dash(v.unit), v.has_value ? number_text(v.value) : "must be connected", v.doc});
+        inputs.add(v.name, {or_dash(v.unit), v.has_value ? format_number(v.value, 10) : "must be connected", v.doc});
         break;
       case BlockVarKind::State:
         states.add(v.name,
-                   {or_dash(v.unit), number_text(v.value),
+                   {or_dash(v.unit), format_number(v.value, 10),
                     block.variables()[static_cast<size_t>(v.paired)].name, v.output ? "yes" : "no", v.doc},
                    2);
         break;

@@ -1,19 +1,16 @@
 #include "interpreter/system/parameter_range.hpp"
 
+#include <cmath>
+
 #include "interpreter/text/number_format.hpp"
 
-#include <cmath>
-#include <sstream>
-
 namespace clyde::interp {
-
-std::string number_text(double value) { return format_number(value, 10); }
 
 std::string range_text(const Range& r) {
   std::string bounds;
   auto bound = [&](const std::optional<double>& b, const char* op) {
     if (!b) return;
-    bounds += (bounds.empty() ? "" : " and ") + std::string(op) + " " + number_text(*b);
+    bounds += (bounds.empty() ? "" : " and ") + std::string(op) + " " + format_number(*b, 10);
   };
   bound(r.min, ">=");
   bound(r.above, ">");
@@ -29,7 +26,7 @@ std::optional<std::string> check_range(std::string_view name, const Range& r, do
                       (!r.max || v <= *r.max) && (!r.below || v < *r.below) &&
                       (!r.integer || std::floor(v) == v);
   if (inside) return std::nullopt;
-  return std::string(name) + " must be " + range_text(r) + ", not " + number_text(v);
+  return std::string(name) + " must be " + range_text(r) + ", not " + format_number(v, 10);
 }
 
 std::optional<std::string> check_parameter(const Block& block, int var, double value) {

@@ -27,7 +27,4 @@ std::optional<std::string> check_range(std::string_view name, const Range& range
 // "beam: E must be > 0, not -1".
 std::optional<std::string> check_parameter(const Block& block, int var, double value);
 
-// A number as the messages and tables show it (10 significant digits).
-std::string number_text(double value);
-
 }  // namespace clyde::interp

@@ -55,19 +55,16 @@ void CommandRunner::simu() {
     req.dt = cmd_.args.size() > 2 ? store_interval(2) : (s_.last_request() ? s_.last_request()->dt : 0);
     if (!(req.t1 > req.t0))
       fail_arg(1, "cont goes on to a later time than the last state's " + format_number(req.t0));
-    if (!integrable(req.t0, req.t1))
-      fail_arg(1, "the interval from " + format_number(req.t0) + " to " + format_number(req.t1) +
-                      " is too short to integrate");
   } else {
     need_args(2, 3);
     req.t0 = finite_time(0);
     req.t1 = finite_time(1);
     if (cmd_.args.size() > 2) req.dt = store_interval(2);
     if (!(req.t1 > req.t0)) fail_arg(1, "the final time must be after the start time");
-    if (!integrable(req.t0, req.t1))
-      fail_arg(1, "the interval from " + format_number(req.t0) + " to " + format_number(req.t1) +
-                      " is too short to integrate");
   }
+  if (!cmd_.args.empty() && !integrable(req.t0, req.t1))  // T1 is argument 1 of both forms
+    fail_arg(1, "the interval from " + format_number(req.t0) + " to " + format_number(req.t1) +
+                    " is too short to integrate");
   if (req.dt > 0 && (req.t1 - req.t0) / req.dt > 5e7)
     fail(cmd_.offset, "more than 50 million store points; choose a larger store interval",
          cmd_.verb.length());

@@ -104,20 +104,18 @@ void CommandRunner::syst() {
       add_made(systems, block(i, *spec), i);
       continue;
     }
-    if (!on_path) {
+    if (!on_path)
       if (auto near = nearest_name(name, block_type_names()))
         fail_arg(i, "no system file '" + name + "' on the search path, and no block of that name "
                     "(did you mean the block '" + *near + "'?)");
-      if (!spec && !spec_errors.all().empty()) {
-        // Neither a file nor a well-formed block: say both.
-        try {
-          find_file(name, "system file", cmd_.args[i].offset);
-        } catch (UserError& e) {
-          fail_arg(i, e.diagnostics.all().front().message + "; as a block, " + spec_errors.all().front().message);
-        }
-      }
+    fs::path path;
+    try {
+      path = find_file(name, "system file", cmd_.args[i].offset);
+    } catch (const UserError& e) {
+      // Neither a file nor a well-formed block: say both.
+      if (spec || spec_errors.all().empty()) throw;
+      fail_arg(i, e.diagnostics.all().front().message + "; as a block, " + spec_errors.all().front().message);
     }
-    const fs::path path = find_file(name, "system file", cmd_.args[i].offset);
     std::string why;
     SourcePtr src = read_source_file(path.string(), why);
     if (!src) fail_arg(i, why);
