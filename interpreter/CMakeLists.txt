@@ -4,7 +4,8 @@
 set(I interpreter)
 
 # Messages: suggestions for misspelt names, lists, numbers as text.
-clyde_room(clyde_text ${I}/text SOURCES text/suggest.cpp text/number_format.cpp PRIVATE clyde_lang)
+clyde_room(clyde_text ${I}/text SOURCES text/suggest.cpp text/number_format.cpp
+           text/terminal_markdown.cpp PRIVATE clyde_lang)
 
 # The native-block interface: all that blocks/ may see of the interpreter.
 clyde_room(clyde_system ${I}/system
@@ -15,7 +16,7 @@ clyde_room(clyde_system ${I}/system
 # Expression semantics: the tape's operations, the built-in functions, and
 # constant evaluation of expressions (the same arithmetic as the tape).
 clyde_room(clyde_ops ${I}/ops SOURCES ops/ops.cpp ops/builtins.cpp ops/const_eval.cpp
-           PUBLIC clyde_lang)
+           PUBLIC clyde_lang PRIVATE clyde_text)
 
 # Parsed systems -> checked systems: names, roles, sections, loops within a system.
 clyde_room(clyde_check ${I}/check SOURCES check/variable_role.cpp check/checked_system.cpp
@@ -38,7 +39,7 @@ clyde_room(clyde_solvers ${I}/solvers
            PUBLIC Eigen3::Eigen PRIVATE sundials_serial clyde_text)
 
 # A model run over time: the simulator, discrete events, results.
-clyde_room(clyde_run ${I}/run SOURCES run/simulator.cpp run/results.cpp
+clyde_room(clyde_run ${I}/run SOURCES run/simulator.cpp run/results.cpp run/non_finite.cpp
            PUBLIC clyde_compile clyde_solvers clyde_lang clyde_text)
 
 # Analysis of results and models (frequency now; linearisation later).

@@ -2,6 +2,12 @@
 
 #include "interpreter/ops/builtins.hpp"
 
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "interpreter/text/number_format.hpp"
+
 namespace clyde::interp {
 namespace {
 
@@ -66,6 +72,63 @@ std::optional<double> evaluate_constant(const ast::Expr& expr, const SourcePtr& 
                                         const NameLookup& lookup, Diagnostics& diags) {
   Evaluator ev{source, lookup, diags};
   return ev.eval(expr);
+}
+
+namespace {
+
+// The operands of a node, in order (only the branch taken of a conditional).
+std::vector<const ast::Expr*> operands(const ast::Expr& e, Evaluator& ev) {
+  std::vector<const ast::Expr*> out;
+  if (const auto* u = std::get_if<ast::Unary>(&e.node)) out.push_back(u->operand.get());
+  if (const auto* b = std::get_if<ast::Binary>(&e.node)) out = {b->lhs.get(), b->rhs.get()};
+  if (const auto* c = std::get_if<ast::Call>(&e.node))
+    for (const auto& a : c->args) out.push_back(a.get());
+  if (const auto* c = std::get_if<ast::Conditional>(&e.node)) {
+    const auto cond = ev.eval(*c->condition);
+    out.push_back(c->condition.get());
+    if (cond && std::isfinite(*cond)) out.push_back(*cond != 0 ? c->then_value.get() : c->else_value.get());
+  }
+  return out;
+}
+
+// As written, without parentheses around the whole.
+std::string text_of(const ast::Expr& e, const SourcePtr& source) {
+  std::string t = source->text().substr(e.offset, e.end - e.offset);
+  while (t.size() > 2 && t.front() == '(' && t.back() == ')') {
+    int depth = 0;
+    bool whole = true;
+    for (size_t i = 0; i + 1 < t.size(); ++i) {
+      depth += t[i] == '(' ? 1 : t[i] == ')' ? -1 : 0;
+      if (depth == 0) whole = false;
+    }
+    if (!whole) break;
+    t = t.substr(1, t.size() - 2);
+  }
+  return t;
+}
+
+// Ten digits, as the other notes on values.
+std::string number(double x) { return format_number(x, 10); }
+
+std::string explain(const ast::Expr& e, const SourcePtr& source, Evaluator& ev) {
+  const auto value = ev.eval(e);
+  if (!value || std::isfinite(*value) || std::holds_alternative<ast::Ref>(e.node)) return "";
+  std::string given;
+  for (const ast::Expr* o : operands(e, ev)) {
+    const auto v = ev.eval(*o);
+    if (v && !std::isfinite(*v)) return explain(*o, source, ev);
+    if (v && !std::holds_alternative<ast::Number>(o->node))
+      given += (given.empty() ? " for " : ", ") + text_of(*o, source) + " = " + number(*v);
+  }
+  return text_of(e, source) + " = " + number(*value) + given;
+}
+
+}  // namespace
+
+std::string non_finite_part(const ast::Expr& expr, const SourcePtr& source, const NameLookup& lookup) {
+  Diagnostics ignored;
+  Evaluator ev{source, lookup, ignored};
+  return explain(expr, source, ev);
 }
 
 NameLookup constants_only(const SourcePtr& source, std::string hint) {

@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <optional>
+#include <string>
 
 #include "lang/ast.hpp"
 #include "lang/diagnostics.hpp"
@@ -20,6 +21,12 @@ std::optional<double> evaluate_constant(const ast::Expr& expr,
                                         const SourcePtr& source,
                                         const NameLookup& lookup,
                                         Diagnostics& diags);
+
+// Where `expr` stops being finite: its innermost part whose value is not
+// finite although its operands are, as "ln(x-1) = nan for x-1 = -0.63".
+// Empty when the whole is finite or a name already has a non-finite value
+// (the place that computed it is the one to explain). `lookup` must not fail.
+std::string non_finite_part(const ast::Expr& expr, const SourcePtr& source, const NameLookup& lookup);
 
 // A lookup that accepts no names: "'x' is not a constant ..." with `hint`.
 NameLookup constants_only(const SourcePtr& source, std::string hint);

@@ -36,15 +36,14 @@ Figure PlotState::figure(const std::deque<StoredRun>& runs) const {
       const Results& res = *run->results;
       const int yc = res.column_of(c.y);
       const int xc = c.x ? res.column_of(*c.x) : -1;
-      if (yc < 0 || (c.x && xc < 0)) continue;
+      if (yc == -1 || (c.x && xc == -1)) continue;
       Series s;
       s.age = latest - c.run;
-      s.label = res.names[static_cast<size_t>(yc)] +
-                (c.x ? "(" + res.names[static_cast<size_t>(xc)] + ")" : std::string()) +
+      s.label = res.column_name(yc) + (c.x ? "(" + res.column_name(xc) + ")" : std::string()) +
                 (s.age > 0 ? " (run " + std::to_string(c.run) + ")" : std::string());
       for (size_t i = 0; i < res.rows(); ++i) {
-        s.x.push_back(c.x ? res.at(i, static_cast<size_t>(xc)) : res.time[i]);
-        s.y.push_back(res.at(i, static_cast<size_t>(yc)));
+        s.x.push_back(c.x ? res.value(i, xc) : res.time[i]);
+        s.y.push_back(res.value(i, yc));
       }
       phase = phase || c.x.has_value();
       panel.series.push_back(std::move(s));

@@ -9,6 +9,9 @@ int Results::column_of(std::string_view name) const {
   const std::string key = ast::lower(name);
   for (size_t i = 0; i < names.size(); ++i)
     if (ast::lower(names[i]) == key) return static_cast<int>(i);
+  if (key == ast::lower(time_name)) return kTimeColumn;
+  for (const std::string& alias : time_aliases)
+    if (key == ast::lower(alias)) return kTimeColumn;
   return -1;
 }
 

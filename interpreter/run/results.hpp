@@ -23,11 +23,14 @@ struct EventRecord {
 struct Results {
   std::vector<int> variables;     // model variable indices, one per column
   std::vector<std::string> names; // column headers (time excluded)
-  std::string time_name = "t";
+  std::string time_name = "t";     // the time column's header
+  // Other names of the time column: the systems' TIME variables.
+  std::vector<std::string> time_aliases;
   std::vector<double> time;
   std::vector<double> data;       // row-major: time.size() rows x names.size()
 
   int number = 0;                    // the run's number in the session (1, 2, ...)
+  std::vector<std::string> systems;  // the model: "ThreeLinkSys", "left=arm"
   std::vector<std::string> changed;  // "m3 = 0.001": parameters and initial values set
   SolverSettings settings;
   SolverStats stats;
@@ -44,7 +47,18 @@ struct Results {
   size_t rows() const { return time.size(); }
   size_t columns() const { return names.size(); }
   double at(size_t row, size_t column) const { return data[row * names.size() + column]; }
-  int column_of(std::string_view name) const;  // case-insensitive; -1 if absent
+  // What column_of returns for the time, which every run stores.
+  static constexpr int kTimeColumn = -2;
+  // A stored variable's column (case-insensitive); kTimeColumn for `t`
+  // (unless a variable is named t) or a TIME variable's name; -1 if absent.
+  int column_of(std::string_view name) const;
+  // The value at `row` of a column_of() result (the time for kTimeColumn).
+  double value(size_t row, int column) const {
+    return column == kTimeColumn ? time[row] : at(row, static_cast<size_t>(column));
+  }
+  const std::string& column_name(int column) const {
+    return column == kTimeColumn ? time_name : names[static_cast<size_t>(column)];
+  }
 };
 
 // CSV: a header row "t,x,y" then one row per point, '.' decimals and 17

@@ -1,6 +1,7 @@
 #include "interpreter/run/simulator.hpp"
 
 #include "interpreter/run/model_ode.hpp"
+#include "interpreter/run/non_finite.hpp"
 #include "interpreter/text/number_format.hpp"
 
 #include <chrono>
@@ -45,6 +46,11 @@ class Run {
       r_.variables.push_back(v);
       r_.names.push_back(m_.display_name(v));
     }
+    for (size_t v = 0; v < m_.variables().size(); ++v)
+      if (m_.variables()[v].kind == VarKind::Time) {
+        r_.time_aliases.push_back(m_.display_name(static_cast<int>(v)));
+        r_.time_aliases.push_back(m_.qualified_name(static_cast<int>(v)));
+      }
   }
 
   void initialise(const Overrides& parameters, const Overrides& initial_values) {
@@ -132,51 +138,6 @@ class Run {
     return true;
   }
 
-  // Notes pointing at the first statements whose values are not finite in
-  // `slots`, and their operands' values.
-  std::vector<Diagnostic> bad_value_notes(const std::vector<double>& slots) const {
-    std::vector<Diagnostic> notes;
-    for (int i : m_.order()) {
-      const Statement& st = m_.statements()[i];
-      if (!st.ast) {  // a block unit: name what it wrote
-        std::string bad;
-        for (uint32_t w : st.writes)
-          if (!std::isfinite(slots[w]))
-            for (int v : m_.variables_in_slot(w))
-              if (m_.variables()[v].system == st.system)
-                bad += (bad.empty() ? "" : ", ") + m_.qualified_name(v) + " = " + number(slots[w]);
-        if (bad.empty()) continue;
-        Diagnostic n;
-        n.severity = Severity::Note;
-        n.message = "the block " + m_.systems()[st.system]->name + " computed " + bad;
-        notes.push_back(n);
-        if (notes.size() >= 3) break;
-        continue;
-      }
-      if (std::isfinite(slots[st.target])) continue;
-      const CheckedSystem& sys = *m_.systems()[st.system];
-      std::string operands;
-      for_each_ref(st.ast->value, [&](const ast::Ref& r) {
-        const int v = r.system ? m_.find_variable(r.name.key, m_.find_system(r.system->key))
-                               : m_.find_variable(r.name.key, st.system);
-        if (v < 0) return;
-        const std::string item = r.name.text + " = " + number(slots[m_.variables()[v].slot]);
-        if (operands.find(item) == std::string::npos)
-          operands += (operands.empty() ? "" : ", ") + item;
-      });
-      Diagnostic n;
-      n.severity = Severity::Note;
-      n.source = sys.source;
-      n.offset = st.ast->target.name.offset;
-      n.length = st.ast->target.name.length();
-      n.message = m_.qualified_name(st.variable) + " = " + number(slots[st.target]) +
-                  (operands.empty() ? "" : " (with " + operands + ")");
-      notes.push_back(n);
-      if (notes.size() >= 3) break;
-    }
-    return notes;
-  }
-
   void fail(std::string message, std::vector<Diagnostic> notes) {
     Diagnostic d;
     d.message = std::move(message);
@@ -195,7 +156,7 @@ class Run {
       if (!std::isfinite(ydot[i]))
         which += (which.empty() ? "" : ", ") + std::string("d/dt ") + m_.display_name(sv[i]);
     fail("at t = " + number(t_) + " (the start) the derivatives are not finite: " + which,
-         bad_value_notes(problem_.bad_slots));
+         non_finite_notes(m_, problem_.bad_slots));
     return false;
   }
 
@@ -350,7 +311,7 @@ class Run {
         msg = "values stopped being finite at t = " + number(problem_.bad_time);
         if (std::string what = first_non_finite(problem_.bad_slots); !what.empty())
           msg += " (" + what + ")";
-        notes = bad_value_notes(problem_.bad_slots);
+        notes = non_finite_notes(m_, problem_.bad_slots);
       } else {
         msg = "the solver could not continue past t = " + number(t);
       }

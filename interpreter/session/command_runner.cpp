@@ -112,6 +112,8 @@ int CommandRunner::variable(std::string_view name, std::string_view system, uint
     return v;
   }
   const std::vector<int> found = m.resolve_name(key);
+  if (found.empty() && key == "t")
+    fail(offset, "'t' is the time, which '" + cmd_.verb.text + "' does not take", length);
   if (found.empty()) {
     std::vector<std::string> names;
     for (const ModelVariable& v : m.variables()) names.push_back(v.name);
@@ -139,6 +141,12 @@ int CommandRunner::variable(size_t i) {
   const std::optional<ast::Ref> ref = parse_arg(i, word(i), parse_reference);
   return variable(ref->name.text, ref->system ? ref->system->text : std::string(), a.offset,
                   std::max<uint32_t>(1, a.end - a.offset));
+}
+
+int CommandRunner::variable_or_time(size_t i) {
+  const std::string name = ast::lower(word(i));
+  if (name == "t" && s_.model() && s_.model()->resolve_name(name).empty()) return kTime;
+  return variable(i);
 }
 
 namespace {

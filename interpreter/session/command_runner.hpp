@@ -72,6 +72,9 @@ class CommandRunner {
   double value_of(const ast::Expr& e);
   // A variable named by argument i (`x`, `x[sys]`), or by an assignment's target.
   int variable(size_t i);
+  // As variable(i), but `t` with no variable of that name is the time: kTime.
+  static constexpr int kTime = -2;
+  int variable_or_time(size_t i);
   int variable(const ast::Ref& ref, uint32_t offset);
   int variable(std::string_view name, std::string_view system, uint32_t offset, uint32_t length);
 

@@ -8,6 +8,7 @@
 #include "interpreter/ops/const_eval.hpp"
 #include "interpreter/compile/model.hpp"
 #include "interpreter/plot/gnuplot.hpp"
+#include "interpreter/run/non_finite.hpp"
 #include "interpreter/run/simulator.hpp"
 #include "interpreter/system/parameter_range.hpp"
 #include "interpreter/text/suggest.hpp"
@@ -105,6 +106,20 @@ std::optional<double> Session::current_value(int var) const {
   return std::nullopt;
 }
 
+std::optional<double> Session::current_time() const {
+  if (run_state_.valid) return run_state_.t;
+  return std::nullopt;
+}
+
+// Six digits: a run's settings are told apart at a glance ("m3 = 0.0208333");
+// `par` shows them in full.
+constexpr int kChangedDigits = 6;
+
+std::vector<Diagnostic> Session::why_not_finite() const {
+  if (!run_state_.valid || !model_) return {};
+  return non_finite_notes(*model_, run_state_.slots);
+}
+
 // ---- runs ------------------------------------------------------------------
 
 std::shared_ptr<const Results> Session::simulate(const RunRequest& request,
@@ -127,8 +142,14 @@ std::shared_ptr<const Results> Session::simulate(const RunRequest& request,
   for (const auto* set : {&parameters_, &initial_values_})
     for (const auto& [var, value] : *set)
       if (value != m.variables()[var].default_value)
-        r.changed.push_back(m.display_name(var) + " = " + format_number(value));
+        r.changed.push_back(m.display_name(var) + " = " + format_number(value, kChangedDigits));
   std::sort(r.changed.begin(), r.changed.end());
+  for (const auto& sys : m.systems()) {
+    // A block is shown with its type when its name differs ("left=arm").
+    std::string type = sys->block ? sys->source->name() : "";
+    if (type.rfind("<block ", 0) == 0) type = type.substr(7, type.size() - 8);
+    r.systems.push_back(type.empty() || ast::lower(type) == sys->key ? sys->name : sys->name + "=" + type);
+  }
   runs_.push_back({r.number, std::make_shared<const Results>(std::move(r))});
   if (runs_.size() > kKeptRuns) runs_.pop_front();
   return runs_.back().results;
@@ -214,6 +235,8 @@ std::optional<double> Session::name_value_at(size_t level, const ast::Ref& r, co
     }
     if (found.size() == 1)
       if (auto v = current_value(found[0])) return v;
+    if (found.empty() && !r.system && r.name.key == "t")
+      if (auto t = current_time()) return t;  // the time, declared or not
   }
   std::vector<std::string> known;
   if (model_)

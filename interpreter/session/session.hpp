@@ -126,6 +126,12 @@ class Session {
   // state's setting. Null when it has none yet (a computed variable before
   // any run).
   std::optional<double> current_value(int var) const;
+  // The time reached by the last run, whether or not a system declares TIME
+  // (`t` in commands); null before any run.
+  std::optional<double> current_time() const;
+  // After a run whose final values are not all finite: notes on the first
+  // statements that are not, with the operation that made each value.
+  std::vector<Diagnostic> why_not_finite() const;
 
   // The store list as typed (names are re-resolved against each new model).
   const std::vector<std::string>& store_names() const { return store_; }

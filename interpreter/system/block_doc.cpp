@@ -1,6 +1,7 @@
 #include "interpreter/system/block_doc.hpp"
 
 #include "interpreter/text/number_format.hpp"
+#include "interpreter/text/terminal_markdown.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -253,12 +254,9 @@ std::string block_help(const BlockType& type) {
 }
 
 std::string block_list() {
-  std::string out;
-  for (const std::string& name : block_type_names()) {
-    const BlockType* t = find_block_type(name);
-    out += "  " + name + std::string(name.size() < 34 ? 34 - name.size() : 1, ' ') + t->summary + "\n";
-  }
-  return out;
+  std::vector<std::pair<std::string, std::string>> rows;
+  for (const std::string& name : block_type_names()) rows.emplace_back(name, find_block_type(name)->summary);
+  return two_columns(rows);  // aligned with the commands `help` lists above them
 }
 
 }  // namespace clyde::interp

@@ -175,7 +175,8 @@ TEST_F(ThreeLinkArm, AMasslessElbowMakesMSingularAndTheRunSaysWhere) {
   EXPECT_NE(err().find("simulation failed: at t = 0 (the start) the derivatives are not finite"),
             std::string::npos)
       << err();
-  EXPECT_NE(err().find("MQValue.t:52:1: note: MM11[MQValue] = nan (with M22 = 0.08333333333, M33 = 0, "
+  EXPECT_NE(err().find("MQValue.t:52:1: note: MM11[MQValue] = nan: (M22*M33-M23*M32)/DETM = nan for "
+                       "M22*M33-M23*M32 = 0, DETM = 0 (with M22 = 0.08333333333, M33 = 0, "
                        "M23 = 0, M32 = 0, DETM = 0)"),
             std::string::npos)
       << err();

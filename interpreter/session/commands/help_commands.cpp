@@ -3,6 +3,7 @@
 #include "interpreter/session/command_table.hpp"
 #include "interpreter/session/help_text.hpp"
 #include "interpreter/system/block_doc.hpp"
+#include "interpreter/text/terminal_markdown.hpp"
 #include "interpreter/text/suggest.hpp"
 
 namespace clyde::interp {
@@ -12,17 +13,17 @@ namespace fs = std::filesystem;
 void CommandRunner::help() {
   need_args(0, 1);
   if (cmd_.args.empty()) {
-    for (const CommandInfo& c : command_table())
-      s_.out() << "  " << c.usage << std::string(c.usage.size() < 34 ? 34 - c.usage.size() : 1, ' ')
-               << c.summary << '\n';
-    s_.out() << "  macro NAME [ARG ...] ... end     define a macro; run it by typing its name\n";
+    std::vector<std::pair<std::string, std::string>> rows;
+    for (const CommandInfo& c : command_table()) rows.emplace_back(c.usage, c.summary);
+    rows.emplace_back("macro NAME [ARG ...] ... end", "define a macro; run it by typing its name");
+    s_.out() << two_columns(rows);
     if (!block_type_names().empty()) s_.out() << "blocks (syst NAME; help NAME describes one):\n" << block_list();
     return;
   }
   const std::string name = ast::lower(word(0));
   if (const CommandInfo* c = find_command(name); c || name == "macro") {
     // The command reference's own section, as docs/commands.md shows it.
-    const std::string section = help_section(name);
+    const std::string section = help_page(name);
     if (!section.empty())
       s_.out() << section;
     else

@@ -43,7 +43,7 @@ std::vector<Curve> CommandRunner::curves() {
     return ref.name.text + (ref.system ? "[" + ref.system->text + "]" : std::string());
   };
   auto stored = [&](size_t i, const std::string& name) {
-    if (r->column_of(name) >= 0) return;
+    if (r->column_of(name) != -1) return;  // a stored variable or the time
     // A variable of the model that was not stored, or no variable at all.
     if (s_.model()) variable(name, "", cmd_.args[i].offset, static_cast<uint32_t>(name.size()));
     fail_arg(i, "'" + name + "' was not stored in the last run; add it to the store list and "

@@ -1,6 +1,8 @@
 // What the runs left: DISP (values, solver statistics, events, runs),
 // EXPORT (CSV or SIMNON .d) and FREQ (the dominant frequency of a signal).
+#include <cmath>
 #include <fstream>
+
 #include "interpreter/session/command_runner.hpp"
 #include "interpreter/analysis/frequency.hpp"
 #include "interpreter/text/suggest.hpp"
@@ -8,6 +10,19 @@
 namespace clyde::interp {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// "dopri45 (rel 1e-06, abs 1e-06)", "rk4 (step 0.01)".
+std::string method_description(const SolverSettings& st) {
+  std::string out = std::string(method_name(st.method)) + " (";
+  if (is_fixed_step(st.method)) return out + "step " + format_number(st.step) + ")";
+  out += "rel " + format_number(st.rtol) + ", abs " + format_number(st.atol);
+  if (st.step > 0) out += ", largest step " + format_number(st.step);
+  return out + ")";
+}
+
+}  // namespace
 
 void CommandRunner::disp() {
   if (cmd_.args.size() == 1 && ast::lower(word(0)) == "solver") {
@@ -25,7 +40,13 @@ void CommandRunner::disp() {
     o << "interval     " << format_number(r->t_start) << " to " << format_number(r->t_end)
       << ", reached " << format_number(r->t_reached) << ", " << r->rows() << " points stored\n";
     o << "steps        " << r->stats.steps << '\n';
-    o << "rhs evals    " << r->rhs_calls << " (solver count " << r->stats.rhs_evals << ")\n";
+    // Every evaluation is the solver's but the one that checks the start.
+    const long others = r->rhs_calls - r->stats.rhs_evals;
+    o << "rhs evals    " << r->rhs_calls;
+    if (others != 0)
+      o << " (" << r->stats.rhs_evals << " by the solver, " << others
+        << (others == 1 ? " checking the start)" : " checking the start and restarts)");
+    o << '\n';
     o << "failures     " << r->stats.error_test_failures << " error test, "
       << r->stats.nonlinear_failures << " convergence\n";
     o << "last step    " << format_number(r->stats.last_step, 6) << '\n';
@@ -39,9 +60,10 @@ void CommandRunner::disp() {
     if (s_.runs().empty()) s_.out() << "no runs\n";
     for (const StoredRun& run : s_.runs()) {
       const Results& r = *run.results;
-      s_.out() << "run " << run.number << ": " << format_number(r.t_start) << " to "
-               << format_number(r.t_reached) << ", " << method_name(r.settings.method)
-               << (r.failure ? ", failed" : "");
+      s_.out() << "run " << run.number << ": " << join(r.systems, " ") << ", "
+               << format_number(r.t_start) << " to " << format_number(r.t_reached) << ", "
+               << method_description(r.settings)
+               << (r.failure ? (r.interrupted ? ", interrupted" : ", failed") : "");
       if (!r.changed.empty()) s_.out() << "; " << join(r.changed, ", ");
       s_.out() << (run.number == s_.runs().back().number ? "  (latest)" : "") << '\n';
     }
@@ -61,13 +83,18 @@ void CommandRunner::disp() {
     for (size_t v = 0; v < m.variables().size(); ++v)
       if (m.variables()[v].kind != VarKind::Time) vars.push_back(static_cast<int>(v));
   } else {
-    for (size_t i = 0; i < cmd_.args.size(); ++i) vars.push_back(variable(i));
+    for (size_t i = 0; i < cmd_.args.size(); ++i) vars.push_back(variable_or_time(i));
   }
+  bool non_finite = false;
   for (int v : vars) {
-    const std::optional<double> value = s_.current_value(v);
-    s_.out() << m.display_name(v) << " = "
+    const std::optional<double> value = v == kTime ? s_.current_time() : s_.current_value(v);
+    s_.out() << (v == kTime ? std::string("t") : m.display_name(v)) << " = "
              << (value ? format_number(*value, kShownDigits) : std::string("(not computed yet; run simu)")) << '\n';
+    non_finite = non_finite || (value && !std::isfinite(*value));
   }
+  // Say where a non-finite value came from, as a failed run does.
+  if (non_finite)
+    for (const Diagnostic& note : s_.why_not_finite()) print(s_.out(), note);
 }
 
 void CommandRunner::export_results() {
@@ -77,8 +104,8 @@ void CommandRunner::export_results() {
   const std::string file = word(0);
   std::vector<int> columns;
   for (size_t i = 1; i < cmd_.args.size(); ++i) {
-    if (ast::lower(word(i)) == ast::lower(r->time_name)) continue;  // always the first column
-    const int v = variable(i);
+    const int v = variable_or_time(i);
+    if (v == kTime) continue;  // always the first column
     int column = -1;
     for (size_t c = 0; c < r->variables.size(); ++c)
       if (r->variables[c] == v) column = static_cast<int>(c);
@@ -107,6 +134,7 @@ void CommandRunner::freq() {
   const Results* r = s_.results();
   if (!r) fail(cmd_.offset, "no simulation has run yet", cmd_.verb.length());
   const int v = variable(0);
+  if (model().variables()[v].kind == VarKind::Time) fail_arg(0, "'" + word(0) + "' is the time itself");
   int column = -1;
   for (size_t c = 0; c < r->variables.size(); ++c)
     if (r->variables[c] == v) column = static_cast<int>(c);

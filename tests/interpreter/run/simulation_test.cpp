@@ -265,7 +265,7 @@ END
             "finite: d/dt x (no step was made; the last run stays the latest)\n"
             "  simu 0 1\n"
             "  ^~~~\n"
-            "bad.t:4:1: note: q[bad] = inf (with d = 0)\n"
+            "bad.t:4:1: note: q[bad] = inf: 1/d = inf for d = 0 (with d = 0)\n"
             "  q = 1/d\n"
             "  ^\n"
             "bad.t:5:1: note: dx[bad] = inf (with q = inf, x = 1)\n"
@@ -296,7 +296,7 @@ TEST_F(Simulation, ASolverFailureLeadsWithWhatHappenedAndEndsWithTheSolversCode)
                       "(dx became inf); the results up to there are kept\n"
                       "  simu 0 1 0.1\n"
                       "  ^~~~\n"
-                      "pole.t:5:1: note: dx[pole] = inf (with t = 0.5)\n"
+                      "pole.t:5:1: note: dx[pole] = inf: 1/(t - 0.5) = inf for t - 0.5 = 0 (with t = 0.5)\n"
                       "  dx = 1/(t - 0.5)\n"
                       "  ^~\n"
                       "note: " + std::string(method) + " stopped at t = 0.5",

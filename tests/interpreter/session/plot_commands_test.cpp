@@ -89,11 +89,22 @@ TEST(CommandReference, EveryCommandHasItsSection) {
     EXPECT_NE(interp::help_section(c.name), "") << c.name << " has no section in docs/commands.md";
   EXPECT_NE(interp::help_section("macro"), "");
   EXPECT_EQ(interp::help_section("nosuch"), "");
-  // Examples are indented and lose their fences.
-  const std::string simu = interp::help_section("simu");
-  EXPECT_EQ(simu.rfind("## simu", 0), 0u);
-  EXPECT_EQ(simu.find("```"), std::string::npos);
+  EXPECT_EQ(interp::help_section("simu").rfind("## simu", 0), 0u);
+  EXPECT_EQ(interp::help_page("nosuch"), "");
+  // For a terminal: an underlined heading, no markup, examples indented
+  // without their fences, and the file the examples load after them.
+  const std::string simu = interp::help_page("simu");
+  EXPECT_EQ(simu.rfind("simu — simulate\n---------------\n", 0), 0u) << simu;
+  EXPECT_EQ(simu.find("```"), std::string::npos) << simu;
+  EXPECT_EQ(simu.find('`'), std::string::npos) << simu;
+  EXPECT_EQ(simu.find("##"), std::string::npos) << simu;
   EXPECT_NE(simu.find("\n    > simu 0 1 0.5\n"), std::string::npos) << simu;
+  EXPECT_NE(simu.find("decay.t:\n    CONTINUOUS SYSTEM decay"), std::string::npos) << simu;
+  // A section that defines its own file shows it where it stands, once.
+  const std::string macro = interp::help_page("macro");
+  EXPECT_NE(macro.find("rate.t:\n    MACRO rate k_value\n"), std::string::npos) << macro;
+  EXPECT_NE(macro.find("decay.t:"), std::string::npos) << macro;  // rate.t loads it
+  EXPECT_EQ(macro.find("rate.t:"), macro.rfind("rate.t:")) << macro;
 }
 
 }  // namespace

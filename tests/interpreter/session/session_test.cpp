@@ -128,10 +128,10 @@ TEST_F(SessionCommands, ARunRefusedBeforeItsFirstStepLeavesTheLatestRun) {
   EXPECT_FALSE(run("par c: 1\nsimu"));
   EXPECT_NE(err().find("(no step was made; the last run stays the latest)"), std::string::npos) << err();
   ASSERT_TRUE(run("disp runs")) << err();
-  EXPECT_EQ(out(), "run 1: 0 to 1, dopri45  (latest)\n");
+  EXPECT_EQ(out(), "run 1: pole, 0 to 1, dopri45 (rel 1e-06, abs 1e-06)  (latest)\n");
   EXPECT_EQ(results().rows(), 3u);
   ASSERT_TRUE(run("par c: 0\nsimu\ndisp runs")) << err();
-  EXPECT_NE(out().find("run 2: 0 to 1, dopri45  (latest)"), std::string::npos) << out();
+  EXPECT_NE(out().find("run 2: pole, 0 to 1, dopri45 (rel 1e-06, abs 1e-06)  (latest)"), std::string::npos) << out();
 }
 
 TEST_F(SessionCommands, ExportAndFreqRepeatTheirLastArguments) {
@@ -288,6 +288,43 @@ TEST_F(SessionCommands, StopEndsTheCommands) {
   ASSERT_TRUE(run("syst decay\nstop\nsimu 0 1"));
   EXPECT_TRUE(session().stopped());
   EXPECT_EQ(session().results(), nullptr);
+}
+
+TEST_F(SessionCommands, TimeIsThereWithoutATimeDeclaration) {
+  write("decay.t", kDecay);
+  ASSERT_TRUE(run("syst decay\ndisp t")) << err();
+  EXPECT_EQ(out(), "t = (not computed yet; run simu)\n");
+  ASSERT_TRUE(run("store x t\nsimu 0 2 0.5\ndisp t\nwrite t\nlet h = t/2\nwrite h")) << err();
+  EXPECT_EQ(out(), "t = 2\n2\n1\n");
+  ASSERT_TRUE(run("export both.csv t x\nplot x(t)\nplot t")) << err();
+  EXPECT_EQ(read("both.csv").substr(0, 8), "t,x\n0,1\n");
+  EXPECT_FALSE(run("par t: 1"));
+  EXPECT_NE(err().find("cmd:1:5: error: 't' is the time, which 'par' does not take"), std::string::npos)
+      << err();
+  EXPECT_FALSE(run("freq t"));
+  // A variable named t is that variable, not the time.
+  write("temp.t", "CONTINUOUS SYSTEM temp\nSTATE t\nDER dt\ndt = -t\nt: 3\nEND\n");
+  ASSERT_TRUE(run("syst temp\ndisp t")) << err();
+  EXPECT_EQ(out(), "t = 3\n");
+}
+
+TEST_F(SessionCommands, ATimeVariableNamesTheTimeColumn) {
+  write("clock.t", "CONTINUOUS SYSTEM clock\nSTATE x\nDER dx\nTIME tau\ndx = tau\nEND\n");
+  ASSERT_TRUE(run("syst clock\nstore x tau\nsimu 0 1 0.5\nplot x(tau)\nplot tau(t)\ndisp tau t")) << err();
+  EXPECT_EQ(out(), "tau = 1\nt = 1\n");
+}
+
+TEST_F(SessionCommands, ANonFiniteValueSaysWhichOperationMadeIt) {
+  write("logx.t", "CONTINUOUS SYSTEM logx\nSTATE x\nDER dx\ndx = 0*x\ny = 2*x\n"
+                  "r = 1 + sqrt(y - 1)\nx: 0.25\nEND\n");
+  ASSERT_TRUE(run("syst logx\nsimu 0 1\ndisp x r")) << err();
+  EXPECT_EQ(out(),
+            "x = 0.25\nr = nan\n"
+            "logx.t:6:1: note: r[logx] = nan: sqrt(y - 1) = nan for y - 1 = -0.5 (with y = 0.5)\n"
+            "  r = 1 + sqrt(y - 1)\n  ^\n");
+  // A finite value needs no note.
+  ASSERT_TRUE(run("disp x")) << err();
+  EXPECT_EQ(out(), "x = 0.25\n");
 }
 
 }  // namespace

@@ -137,7 +137,7 @@ TEST_F(Blocks, HelpDescribesABlockFromItsDeclarations) {
             "  y     -     0        dy          yes     output\n");
   // `help` alone lists the blocks after the commands; a command wins over a block.
   ASSERT_TRUE(run("help"));
-  EXPECT_NE(out().find("\n  testint                           y' = k u\n"), std::string::npos) << out();
+  EXPECT_NE(out().find("\n  testint                   y' = k u\n"), std::string::npos) << out();
   EXPECT_FALSE(run("help testin"));
   EXPECT_NE(err().find("(did you mean 'testint'?)"), std::string::npos) << err();
 }
