@@ -48,7 +48,8 @@ clyde_room(clyde_analysis ${I}/analysis SOURCES analysis/frequency.cpp PRIVATE E
 clyde_room(clyde_os ${I}/os SOURCES os/child_process.cpp os/temp_file.cpp)
 
 # Figures and gnuplot.
-clyde_room(clyde_plot ${I}/plot SOURCES plot/gnuplot.cpp plot/gnuplot_script.cpp plot/plot_state.cpp
+clyde_room(clyde_plot ${I}/plot SOURCES plot/gnuplot.cpp plot/gnuplot_script.cpp plot/panel_layout.cpp
+           plot/plot_state.cpp
            PUBLIC clyde_run PRIVATE clyde_os clyde_text)
 
 # `help` prints docs/commands.md's sections: the file is compiled in.

@@ -1,6 +1,6 @@
 // What a plot shows, independent of how it is drawn: curves grouped in
-// panels laid out on a grid. PLOT, SHOW, AXES, SPLIT and TEXT build one;
-// gnuplot.hpp renders it to a window, the terminal or a file.
+// panels laid out on a grid. PLOT, SHOW, AXES, SPLIT, TEXT, LEGEND and MARK
+// build one; gnuplot.hpp renders it to a window, the terminal or a file.
 #pragma once
 
 #include <optional>
@@ -19,11 +19,27 @@ struct Series {
   int colour = -1;
 };
 
+// Where a panel's legend goes. Auto: the corner inside the plot that the
+// curves leave free, else below the plot.
+enum class LegendPlace { Auto, TopLeft, TopRight, BottomLeft, BottomRight, Outside, Below, Off };
+
+// A straight line across the plot with a note: at x = `at` (vertical line,
+// `across_x`) or at y = `at` (horizontal line), e.g. where a chaotic
+// trajectory stops being reproducible.
+struct Mark {
+  bool across_x = true;
+  double at = 0;
+  std::string text;
+};
+
 struct Panel {
   std::vector<Series> series;
   std::string title, xlabel, ylabel;
-  // Fixed axes (AXES); unset: scaled to the data.
+  // Fixed axes (AXES); unset: the data's extent, the vertical one padded so
+  // that no curve lies on the frame.
   std::optional<std::pair<double, double>> xrange, yrange;
+  LegendPlace legend = LegendPlace::Auto;
+  std::vector<Mark> marks;
 };
 
 struct Figure {

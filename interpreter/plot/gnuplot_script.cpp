@@ -3,6 +3,7 @@
 // written as plain numbers, for files the script names.
 #include "interpreter/plot/gnuplot_script.hpp"
 
+#include "interpreter/plot/panel_layout.hpp"
 #include "interpreter/text/number_format.hpp"
 
 #include <algorithm>
@@ -101,7 +102,6 @@ std::string shade(int index, int age) {
 
 // ---- points and ranges ---------------------------------------------------
 
-using Range = std::optional<std::pair<double, double>>;
 
 bool has_finite_point(const Series& s) {
   for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i)
@@ -109,7 +109,7 @@ bool has_finite_point(const Series& s) {
   return false;
 }
 
-std::string check_range(const Range& r, const char* axis, size_t panel) {
+std::string check_range(const std::optional<Range>& r, const char* axis, size_t panel) {
   if (!r) return "";
   if (!std::isfinite(r->first) || !std::isfinite(r->second) || r->first == r->second)
     return "panel " + std::to_string(panel + 1) + ": the " + axis + " axis range [" +
@@ -117,38 +117,55 @@ std::string check_range(const Range& r, const char* axis, size_t panel) {
   return "";
 }
 
-bool within(const Range& r, double v) {
-  return !r || (v >= std::min(r->first, r->second) && v <= std::max(r->first, r->second));
-}
-
-// gnuplot refuses to autoscale an axis when no point at all is visible
-// ("all points y value undefined!"), which an empty panel or AXES away from
-// the data would cause; such an axis gets the data's extent, or [0, 1].
-void fill_ranges(const Panel& panel, Range& xr, Range& yr) {
-  xr = panel.xrange;
-  yr = panel.yrange;
-  double x_lo = INFINITY, x_hi = -INFINITY, y_lo = INFINITY, y_hi = -INFINITY;
-  for (const Series& s : panel.series)
-    for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
-      const double x = s.x[i], y = s.y[i];
-      if (!std::isfinite(x) || !std::isfinite(y)) continue;
-      if (within(xr, x) && within(yr, y)) return;
-      x_lo = std::min(x_lo, x), x_hi = std::max(x_hi, x);
-      y_lo = std::min(y_lo, y), y_hi = std::max(y_hi, y);
-    }
-  const auto extent = [](double lo, double hi) -> std::pair<double, double> {
-    if (!(lo <= hi)) return {0, 1};
-    if (lo == hi) return {lo - 1, hi + 1};
-    return {lo, hi};
-  };
-  if (!xr) xr = extent(x_lo, x_hi);
-  if (!yr) yr = extent(y_lo, y_hi);
-}
-
-std::string set_range(const char* axis, const Range& r) {
-  if (!r) return std::string("set ") + axis + "range [*:*]\n";
-  return std::string("set ") + axis + "range [" + number(r->first) + ":" + number(r->second) +
+std::string set_range(const char* axis, const std::pair<double, double>& r) {
+  return std::string("set ") + axis + "range [" + number(r.first) + ":" + number(r.second) +
          "]\n";
+}
+
+// The key's settings. A corner the user chose may have curves beneath, which
+// `opaque` hides; one chosen automatically is free.
+std::string key_setting(LegendPlace place, bool chosen, bool dumb) {
+  const std::string inside = chosen && !dumb ? " opaque noautotitle\n" : " noautotitle\n";
+  switch (place) {
+    case LegendPlace::TopLeft: return "set key inside top left" + inside;
+    case LegendPlace::TopRight: return "set key inside top right" + inside;
+    case LegendPlace::BottomLeft: return "set key inside bottom left" + inside;
+    case LegendPlace::BottomRight: return "set key inside bottom right" + inside;
+    case LegendPlace::Outside: return "set key outside right top vertical noautotitle\n";
+    case LegendPlace::Below: return "set key below center horizontal noautotitle\n";
+    case LegendPlace::Auto:
+    case LegendPlace::Off: break;
+  }
+  return "unset key\n";
+}
+
+// A mark within the drawn ranges: a dotted grey line across the plot and its
+// text beside it, on a white ground so that curves beneath don't garble it:
+// along a vertical line on its right, above a horizontal one at its left.
+std::string mark_settings(const Panel& panel, const Range& xr, const Range& yr, bool dumb) {
+  std::string s = "unset arrow\nunset label\n";
+  const auto inside = [](const Range& r, double v) {
+    return v >= std::min(r.first, r.second) && v <= std::max(r.first, r.second);
+  };
+  int tag = 1;
+  for (const Mark& m : panel.marks) {
+    if (!inside(m.across_x ? xr : yr, m.at)) continue;
+    const std::string at = number(m.at), id = std::to_string(tag++);
+    const std::string line = dumb ? " nohead front\n" : " nohead front dt 2 lw 1.5 lc rgb '#555555'\n";
+    if (m.across_x)
+      s += "set arrow " + id + " from " + at + ", graph 0 to " + at + ", graph 1" + line;
+    else
+      s += "set arrow " + id + " from graph 0, first " + at + " to graph 1, first " + at + line;
+    if (m.text.empty()) continue;
+    const std::string ground = dumb ? " front\n" : " front boxed textcolor rgb '#333333'\n";
+    if (m.across_x)  // upwards from the bottom, on the side of what comes after
+      s += "set label " + id + " " + label(m.text) + " at " + at +
+           ", graph 0.03 left rotate by 90 offset character 1.5, 0" + ground;
+    else
+      s += "set label " + id + " " + label(m.text) + " at graph 0.02, first " + at +
+           " left offset character 0, 0.8" + ground;
+  }
+  return s;
 }
 
 std::string size_option(int w, int h) {
@@ -180,6 +197,10 @@ std::string check(const Figure& f) {
                std::to_string(s.y.size()) + " y values";
     if (auto e = check_range(f.panels[p].xrange, "x", p); !e.empty()) return e;
     if (auto e = check_range(f.panels[p].yrange, "y", p); !e.empty()) return e;
+    for (const Mark& m : f.panels[p].marks)
+      if (!std::isfinite(m.at))
+        return "panel " + std::to_string(p + 1) + ": a mark at " + number(m.at) +
+               " is not a position";
   }
   return "";
 }
@@ -240,8 +261,11 @@ std::string build_script(const Figure& f, const std::string& terminal,
   s += "set multiplot layout " + std::to_string(f.rows) + "," + std::to_string(f.cols);
   if (!f.title.empty()) s += " title " + label(f.title);
   s += "\n";
+  // The text of marks stands on a white ground.
+  s += "set style textbox opaque noborder margins 1, 1\n";
 
   const bool dumb = draws_characters(terminal);
+  const Canvas canvas = canvas_of(terminal);
   size_t file = 0;
   const Panel empty;
   for (size_t p = 0; p < static_cast<size_t>(f.rows * f.cols); ++p) {
@@ -249,14 +273,14 @@ std::string build_script(const Figure& f, const std::string& terminal,
     s += "# panel " + std::to_string(p + 1) + "\n";
     s += text_setting("title", panel.title) + text_setting("xlabel", panel.xlabel) +
          text_setting("ylabel", panel.ylabel);
-    Range xr, yr;
-    fill_ranges(panel, xr, yr);
+    std::pair<Range, Range> ranges = panel_ranges(panel);
+    const LegendPlace place = legend_place(panel, ranges, canvas, f.rows, f.cols);
+    const auto& [xr, yr] = ranges;
     s += set_range("x", xr) + set_range("y", yr);
     // In characters a grid is a field of dots that hides the curves.
     s += dumb ? "unset grid\n" : "set grid lc rgb '#dddddd'\n";
-    const bool any_label = std::any_of(panel.series.begin(), panel.series.end(),
-                                       [](const Series& x) { return !x.label.empty(); });
-    s += any_label ? "set key top right noautotitle\n" : "unset key\n";
+    s += key_setting(place, panel.legend != LegendPlace::Auto, dumb);
+    s += mark_settings(panel, xr, yr, dumb);
 
     // Colours by position among series of the same age; earlier runs are
     // drawn first so that the latest lies on top.
@@ -274,6 +298,9 @@ std::string build_script(const Figure& f, const std::string& terminal,
     }
     std::stable_sort(items.begin(), items.end(),
                      [](const Item& a, const Item& b) { return a.series->age > b.series->age; });
+    std::vector<size_t> order;
+    for (const Item& item : items) order.push_back(static_cast<size_t>(item.series - panel.series.data()));
+    const std::vector<int> dash = coinciding(panel, order, yr);
 
     std::vector<std::string> clauses;
     // Something drawn must come first: gnuplot 5.4 fails an assertion on a
@@ -281,10 +308,13 @@ std::string build_script(const Figure& f, const std::string& terminal,
     if (std::none_of(items.begin(), items.end(),
                      [](const Item& i) { return has_finite_point(*i.series); }))
       clauses.push_back("NaN notitle");  // axes only
-    for (const Item& item : items) {
+    for (size_t k = 0; k < items.size(); ++k) {
+      const Item& item = items[k];
       const Series& x = *item.series;
+      // A curve on one drawn before it is dashed, so that both colours show.
       const std::string style = " with lines lw " + std::string(x.age > 0 ? "1" : "2") +
-                                " lc rgb '" + item.colour + "'";
+                                " lc rgb '" + item.colour + "'" +
+                                (dash[k] ? " dt " + std::to_string(dash[k]) : std::string());
       const std::string title =
           x.label.empty() ? " notitle" : " title " + label(x.label) + " noenhanced";
       if (has_finite_point(x))

@@ -27,6 +27,8 @@ Figure PlotState::figure(const std::deque<StoredRun>& runs) const {
     panel.title = p.title;
     panel.xrange = p.xrange;
     panel.yrange = p.yrange;
+    panel.legend = p.legend;
+    panel.marks = p.marks;
     bool phase = false;
     for (const Curve& c : p.curves) {
       const StoredRun* run = nullptr;
@@ -50,6 +52,8 @@ Figure PlotState::figure(const std::deque<StoredRun>& runs) const {
       panel.series.push_back(std::move(s));
     }
     if (!panel.series.empty() && !phase) panel.xlabel = "t";
+    if (p.xlabel) panel.xlabel = *p.xlabel;
+    if (p.ylabel) panel.ylabel = *p.ylabel;
     f.panels.push_back(std::move(panel));
   }
   return f;

@@ -1,4 +1,5 @@
-// The plot a session builds with PLOT, SHOW, ASHOW, AXES, SPLIT and TEXT:
+// The plot a session builds with PLOT, SHOW, ASHOW, AXES, SPLIT, TEXT,
+// LEGEND and MARK:
 // panels on a grid, each a list of curves that refer to stored runs by
 // number, so that a curve of an earlier run stays (drawn lighter) when a new
 // run is shown over it.
@@ -34,6 +35,10 @@ struct PanelState {
   std::vector<Curve> curves;
   std::string title;
   std::optional<std::pair<double, double>> xrange, yrange;
+  // Axis labels (AXES); unset: "t" under curves against time, none otherwise.
+  std::optional<std::string> xlabel, ylabel;
+  LegendPlace legend = LegendPlace::Auto;
+  std::vector<Mark> marks;
 };
 
 class PlotState {

@@ -51,6 +51,8 @@ class CommandRunner {
   void axes();
   void split();
   void text();
+  void legend();
+  void mark();
   void hcopy();
   // commands/macro_commands.cpp
   void let();

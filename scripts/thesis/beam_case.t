@@ -3,8 +3,8 @@
 " horizontal pose under gravity. Prints the spring stiffness, the first
 " eigenfrequency of the chain linearised about the straight pose, and the
 " frequency of the end point's transient; writes out/thesis/ch5_$name.csv
-" and .svg.
-MACRO beam_case n rule name
+" and .svg, titled as the thesis's Fig. $fig.
+MACRO beam_case n rule name fig
 syst springbeam($n,$rule)
 store ey
 algor dopri45
@@ -13,7 +13,11 @@ simu 0 0.5 0.0001
 disp k omega1
 freq ey
 export out/thesis/ch5_$name.csv
+split 1 1
+mark
 plot ey
-text 'end point of the beam, $n parts, eq. $rule'
+axes h 't [s]' v 'ey [m]'
+legend
+text 'Fig. $fig The end-point transient response of adding $n springs (eq. $rule)'
 hcopy out/thesis/ch5_$name.svg
 END

@@ -17,13 +17,13 @@
 MACRO ch5
 write 'cantilever, first natural frequency:' 3.5160/0.6^2*sqrt(200e9*0.01^3*0.02/12/1.56) 'rad/s'
 write 'n = 2, eq. 4-38 (thesis: k = 1666 N m, 114.8 rad/s)'
-beam_case 2 4-38 n2
+beam_case 2 4-38 n2 5.3
 write 'n = 2, eq. 4-38a (thesis: k = 1111 N m, 91.4 rad/s)'
-beam_case 2 a n2a
+beam_case 2 a n2a 5.4
 write 'n = 3, eq. 4-38 (thesis: 120.7 rad/s)'
-beam_case 3 4-38 n3
+beam_case 3 4-38 n3 5.5
 write 'n = 4, eq. 4-38 (thesis: 123.8 rad/s)'
-beam_case 4 4-38 n4
+beam_case 4 4-38 n4 5.6
 write 'convergence of the linearised frequency to the cantilever (eq. 4-38)'
 let n = 2
 label more

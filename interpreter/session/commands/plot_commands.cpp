@@ -1,9 +1,11 @@
 // The plotting commands: PLOT, SHOW, ASHOW build the current panel from
-// stored variables of the kept runs; AXES, SPLIT and TEXT shape it; HCOPY
+// stored variables of the kept runs; AXES, SPLIT, TEXT, LEGEND and MARK
+// shape it; HCOPY
 // writes it to a file. The figure is drawn on the screen after each change
 // when Clyde runs on a terminal (or as CLYDE_PLOT says).
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 
@@ -86,6 +88,17 @@ void CommandRunner::ashow() {
   draw();
 }
 
+namespace {
+
+// The axis a word names, h or v; x and y get a hint.
+std::string axis_hint(const std::string& which) {
+  if (which == "x") return " (did you mean 'h'?)";
+  if (which == "y") return " (did you mean 'v'?)";
+  return "";
+}
+
+}  // namespace
+
 void CommandRunner::axes() {
   PanelState& panel = s_.plot().current();
   if (cmd_.args.empty()) {
@@ -94,18 +107,91 @@ void CommandRunner::axes() {
     draw();
     return;
   }
-  std::optional<std::pair<double, double>> x = panel.xrange, y = panel.yrange;
-  for (size_t i = 0; i < cmd_.args.size(); i += 3) {
-    const std::string which = ast::lower(word(i));
+  PanelState next = panel;
+  const auto is_word = [&](size_t i) { return cmd_.args[i].kind == ast::CommandArg::Kind::Word; };
+  for (size_t i = 0; i < cmd_.args.size();) {
+    const std::string which = is_word(i) ? ast::lower(word(i)) : std::string();
     if (which != "h" && which != "v")
-      fail_arg(i, "expected h (horizontal) or v (vertical), then two numbers");
-    if (i + 2 >= cmd_.args.size()) fail(cmd_.end, "expected two numbers after " + which);
-    const double lo = number(i + 1), hi = number(i + 2);
-    if (!(lo < hi)) fail_arg(i + 2, "the upper limit must be above the lower one");
-    (which == "h" ? x : y) = std::make_pair(lo, hi);
+      fail_arg(i, "expected h (horizontal) or v (vertical), then two numbers and/or a 'label'" +
+                      axis_hint(which));
+    const size_t at = i++;
+    bool given = false;
+    if (i < cmd_.args.size() && is_word(i) && ast::lower(word(i)) != "h" && ast::lower(word(i)) != "v") {
+      if (i + 1 >= cmd_.args.size() || !is_word(i + 1))
+        fail(i + 1 < cmd_.args.size() ? cmd_.args[i + 1].offset : cmd_.end,
+             "expected a second number after " + which + " " + word(i));
+      const double lo = number(i), hi = number(i + 1);
+      if (!(lo < hi)) fail_arg(i + 1, "the upper limit must be above the lower one");
+      (which == "h" ? next.xrange : next.yrange) = std::make_pair(lo, hi);
+      i += 2;
+      given = true;
+    }
+    if (i < cmd_.args.size() && cmd_.args[i].kind == ast::CommandArg::Kind::Quoted) {
+      (which == "h" ? next.xlabel : next.ylabel) = word(i);
+      ++i;
+      given = true;
+    }
+    if (!given) fail_arg(at, "expected two numbers and/or a quoted label after " + which);
   }
-  panel.xrange = x;
-  panel.yrange = y;
+  panel = std::move(next);
+  draw();
+}
+
+void CommandRunner::legend() {
+  need_args(0, 2);
+  const std::string places =
+      "top left, top right, bottom left, bottom right, outside, below, off or auto";
+  static const std::vector<std::string> words = {"top", "bottom", "left", "right", "outside",
+                                                 "below", "off", "auto"};
+  std::string said;
+  for (size_t i = 0; i < cmd_.args.size(); ++i) {
+    const std::string w = ast::lower(word(i));
+    if (std::find(words.begin(), words.end(), w) == words.end())
+      fail_arg(i, "expected " + places + did_you_mean(w, words));
+    said += (i ? " " : "") + w;
+  }
+  // Either order of a corner: "left top" is "top left".
+  if (said == "left top" || said == "right top" || said == "left bottom" || said == "right bottom")
+    said = said.substr(said.find(' ') + 1) + " " + said.substr(0, said.find(' '));
+  static const std::pair<const char*, LegendPlace> table[] = {
+      {"", LegendPlace::Auto},           {"auto", LegendPlace::Auto},
+      {"top left", LegendPlace::TopLeft}, {"top right", LegendPlace::TopRight},
+      {"bottom left", LegendPlace::BottomLeft}, {"bottom right", LegendPlace::BottomRight},
+      {"outside", LegendPlace::Outside}, {"below", LegendPlace::Below},
+      {"off", LegendPlace::Off}};
+  for (const auto& [name, place] : table)
+    if (said == name) {
+      s_.plot().current().legend = place;
+      draw();
+      return;
+    }
+  if (said == "top" || said == "bottom") fail_arg(0, "expected left or right after " + said);
+  if (said == "left" || said == "right") fail_arg(0, "expected top or bottom before " + said);
+  fail_arg(cmd_.args.size() - 1, "'" + said + "' is no place for the legend: expected " + places);
+}
+
+void CommandRunner::mark() {
+  PanelState& panel = s_.plot().current();
+  if (cmd_.args.empty()) {
+    panel.marks.clear();
+    draw();
+    return;
+  }
+  need_args(2, 3);
+  const std::string which =
+      cmd_.args[0].kind == ast::CommandArg::Kind::Word ? ast::lower(word(0)) : std::string();
+  if (which != "h" && which != "v")
+    fail_arg(0, "expected h (a vertical line at a time or horizontal position) or v (a "
+                "horizontal line at a vertical position)" + axis_hint(which));
+  Mark m;
+  m.across_x = which == "h";
+  m.at = number(1);
+  if (cmd_.args.size() > 2) {
+    if (cmd_.args[2].kind != ast::CommandArg::Kind::Quoted)
+      fail_arg(2, "expected the mark's text in quotes");
+    m.text = word(2);
+  }
+  panel.marks.push_back(m);
   draw();
 }
 

@@ -72,6 +72,23 @@ TEST_F(PlotCommands, AxesFixTheRange) {
   EXPECT_NE(svg.find("<text>-1</text>"), std::string::npos);
 }
 
+TEST_F(PlotCommands, AxisLabelsLegendAndMarksReachTheFile) {
+  ASSERT_TRUE(run("syst decay\nsimu 0 1 0.01\nplot x\naxes h 't [s]' v 0 2 'x [m]'\n"
+                  "legend below\nmark h 0.5 'halfway'\nhcopy a.svg"))
+      << err();
+  const std::string svg = read("a.svg");
+  EXPECT_EQ(count(svg, "<text>t [s]</text>"), 1) << "the label replaces the default t";
+  EXPECT_EQ(count(svg, "x [m]</text>"), 1);
+  EXPECT_GE(count(svg, "<text>halfway</text>"), 1);  // twice: its white ground, then it
+  EXPECT_EQ(count(svg, "<text> 2</text>"), 1) << "the range given with the label";
+  // A failed AXES changes nothing: the labels stay.
+  EXPECT_FALSE(run("axes v 'y' h 1"));
+  ASSERT_TRUE(run("mark\nhcopy b.svg")) << err();
+  const std::string after = read("b.svg");
+  EXPECT_EQ(count(after, "x [m]</text>"), 1);
+  EXPECT_EQ(count(after, "halfway"), 0) << "mark alone removed the mark";
+}
+
 TEST_F(PlotCommands, BadPlotsChangeNothing) {
   EXPECT_FALSE(run("plot x"));
   EXPECT_NE(err().find("nothing to plot: no simulation has run yet"), std::string::npos) << err();
