@@ -141,7 +141,8 @@ std::string key_setting(LegendPlace place, bool chosen, bool dumb) {
 
 // A mark within the drawn ranges: a dotted grey line across the plot and its
 // text beside it, on a white ground so that curves beneath don't garble it:
-// along a vertical line on its right, above a horizontal one at its left.
+// along a vertical line on its right (across it in characters), above
+// a horizontal one at its left.
 std::string mark_settings(const Panel& panel, const Range& xr, const Range& yr, bool dumb) {
   std::string s = "unset arrow\nunset label\n";
   const auto inside = [](const Range& r, double v) {
@@ -158,7 +159,10 @@ std::string mark_settings(const Panel& panel, const Range& xr, const Range& yr, 
       s += "set arrow " + id + " from graph 0, first " + at + " to graph 1, first " + at + line;
     if (m.text.empty()) continue;
     const std::string ground = dumb ? " front\n" : " front boxed textcolor rgb '#333333'\n";
-    if (m.across_x)  // upwards from the bottom, on the side of what comes after
+    if (m.across_x && dumb)  // characters cannot turn: across, halfway up
+      s += "set label " + id + " " + label(m.text) + " at " + at +
+           ", graph 0.5 left offset character 2, 0" + ground;
+    else if (m.across_x)  // upwards from the bottom, on the side of what comes after
       s += "set label " + id + " " + label(m.text) + " at " + at +
            ", graph 0.03 left rotate by 90 offset character 1.5, 0" + ground;
     else
@@ -277,6 +281,7 @@ std::string build_script(const Figure& f, const std::string& terminal,
     const LegendPlace place = legend_place(panel, ranges, canvas, f.rows, f.cols);
     const auto& [xr, yr] = ranges;
     s += set_range("x", xr) + set_range("y", yr);
+    s += "set ytics " + number(y_tic_step(yr, canvas, f.rows)) + "\n";
     // In characters a grid is a field of dots that hides the curves.
     s += dumb ? "unset grid\n" : "set grid lc rgb '#dddddd'\n";
     s += key_setting(place, panel.legend != LegendPlace::Auto, dumb);

@@ -170,6 +170,16 @@ LegendPlace legend_place(const Panel& panel, std::pair<Range, Range>& ranges,
   return LegendPlace::Below;
 }
 
+double y_tic_step(const Range& y, const Canvas& canvas, int rows) {
+  const double area_h = std::max(canvas.height / rows - 6 * canvas.line_h, canvas.line_h);
+  const double ticks = std::max(area_h / (2.5 * canvas.line_h), 2.0);
+  const double raw = std::fabs(y.second - y.first) / ticks;
+  const double power = std::pow(10, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0})
+    if (m * power >= raw * (1 - 1e-9)) return m * power;
+  return 10 * power;
+}
+
 std::vector<int> coinciding(const Panel& panel, const std::vector<size_t>& order,
                             const Range& yrange) {
   const double tolerance = 0.005 * std::fabs(yrange.second - yrange.first);

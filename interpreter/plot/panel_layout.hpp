@@ -44,6 +44,12 @@ std::pair<Range, Range> panel_ranges(const Panel& panel);
 LegendPlace legend_place(const Panel& panel, std::pair<Range, Range>& ranges,
                          const Canvas& canvas, int rows, int cols);
 
+// The step of the vertical axis's ticks: 1, 2 or 5 times a power of ten,
+// the smallest that leaves 2.5 lines of the canvas between tick labels in a
+// panel of a grid `rows` high (gnuplot's own choice depends on the range
+// alone and crowds a short panel).
+double y_tic_step(const Range& yrange, const Canvas& canvas, int rows);
+
 // For each series in `order` (indices into panel.series, as drawn): 0 when
 // it differs from every series drawn before it, else 1 + how many of those
 // it lies on (to within half a percent of the vertical span at every

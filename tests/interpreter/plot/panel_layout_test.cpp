@@ -143,6 +143,17 @@ TEST(Canvas, SizesComeFromTheTerminalLine) {
   EXPECT_DOUBLE_EQ(dumb.char_w, 1);
 }
 
+TEST(TicSteps, AShortPanelGetsFewerTicks) {
+  const Canvas svg = canvas_of(kSvg);
+  // 504 pixels of plot, 12.6 ticks of 2.5 lines: 5.8 rad in steps of 0.5.
+  EXPECT_DOUBLE_EQ(y_tic_step({-3.5, 2.3}, svg, 1), 0.5);
+  // Half the height: a 0.045 rad swing in steps of 0.01, not 0.005.
+  EXPECT_DOUBLE_EQ(y_tic_step({-1.593, -1.548}, svg, 2), 0.01);
+  EXPECT_NEAR(y_tic_step({0, 2e-3}, svg, 1), 2e-4, 1e-18);
+  Panel p = panel_of({curve("rise", [](double t) { return t; })});
+  EXPECT_TRUE(has(script_of(p), "set ytics 1\n")) << script_of(p);
+}
+
 // ---- coinciding curves -------------------------------------------------------
 
 TEST(Coinciding, ACurveOnOneDrawnBeforeItIsDashed) {
@@ -196,6 +207,9 @@ TEST(Script, MarksAreLinesWithTextAndOthersAreCleared) {
   EXPECT_TRUE(has(s, "set arrow 2 from graph 0, first 2.5 to graph 1, first 2.5 nohead")) << s;
   EXPECT_FALSE(has(s, "set label 2")) << "the second mark has no text";
   EXPECT_FALSE(has(s, "away")) << "a mark outside the range is left out";
+  EXPECT_TRUE(has(script_of(p, "set terminal dumb size 79,24 nofeed noenhanced mono"),
+                  "set label 1 'not reproducible after 6.8 s' at 6.8, graph 0.5 left offset character 2, 0 front\n"))
+      << "characters cannot turn";
   p.marks = {{true, NAN, ""}};
   Figure f;
   f.panels.push_back(p);
