@@ -351,6 +351,46 @@ TEST_F(PlotTest, SvgEmptyPanelsAndGapsAreDrawn) {
   EXPECT_EQ(data_points(gapped.curves[0]).size(), 48u);
 }
 
+// The legend, read back from gnuplot's drawing: its sample lines lie clear
+// of every data point, in the corner the curves leave free or above them.
+TEST_F(PlotTest, SvgTheLegendIsClearOfTheCurves) {
+  const auto key_and_data = [](const Svg& svg, double& key_top, double& key_bottom,
+                               double& key_left, std::vector<Point>& data) {
+    key_top = INFINITY, key_bottom = -INFINITY, key_left = INFINITY;
+    for (const Curve& c : svg.curves) {
+      for (const Point& p : c.strokes.at(0)) {
+        key_top = std::min(key_top, p.y), key_bottom = std::max(key_bottom, p.y);
+        key_left = std::min(key_left, p.x);
+      }
+      for (const Point& p : data_points(c)) data.push_back(p);
+    }
+  };
+  // Rising: the top right is taken, the top left free.
+  Series rise = parabola();
+  rise.label = "rising";
+  Panel p;
+  p.series = {rise};
+  Svg svg = render_svg(one_panel(p));
+  double top, bottom, left;
+  std::vector<Point> data;
+  key_and_data(svg, top, bottom, left, data);
+  ASSERT_EQ(svg.borders.size(), 1u);
+  EXPECT_LT(left, (svg.borders[0].left + svg.borders[0].right) / 2) << "the key is on the left";
+  // A wave fills every corner: the axis is raised and the key sits above.
+  Series wave;
+  wave.label = "wave";
+  for (int i = 0; i <= 400; ++i) {
+    wave.x.push_back(i / 40.0);
+    wave.y.push_back(std::sin(i / 10.0));
+  }
+  p.series = {wave, rise};
+  svg = render_svg(one_panel(p));
+  data.clear();
+  key_and_data(svg, top, bottom, left, data);
+  ASSERT_FALSE(data.empty());
+  for (const Point& d : data) ASSERT_GT(d.y, bottom + 4) << "a point at " << d.x << "," << d.y;
+}
+
 TEST_F(PlotTest, UserTextIsShownLiterallyAndRunsNothing) {
   const std::string pwned = (dir_ / "pwned").string();
   const std::string evil = "a'b\"c\\`touch " + pwned + "`$HOME @{} & ^_ \\U+0041 <x> %s";
