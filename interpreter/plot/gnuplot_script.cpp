@@ -100,8 +100,7 @@ std::string shade(int index, int age) {
   return buf;
 }
 
-// ---- points and ranges ---------------------------------------------------
-
+// ---- points, ranges, legend and marks ---------------------------------------
 
 bool has_finite_point(const Series& s) {
   for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i)

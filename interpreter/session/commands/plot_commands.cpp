@@ -1,8 +1,7 @@
 // The plotting commands: PLOT, SHOW, ASHOW build the current panel from
 // stored variables of the kept runs; AXES, SPLIT, TEXT, LEGEND and MARK
-// shape it; HCOPY
-// writes it to a file. The figure is drawn on the screen after each change
-// when Clyde runs on a terminal (or as CLYDE_PLOT says).
+// shape it; HCOPY writes it to a file. The figure is drawn on the screen
+// after each change when Clyde runs on a terminal (or as CLYDE_PLOT says).
 #include <unistd.h>
 
 #include <algorithm>
