@@ -139,7 +139,8 @@ std::string key_setting(LegendPlace place, bool chosen, bool dumb) {
 }
 
 // A mark within the drawn ranges: a dotted grey line across the plot and its
-// text beside it, on a white ground so that curves beneath don't garble it:
+// text beside it, on a white ground behind the curves (the ground hides the
+// grid, never data):
 // along a vertical line on its right (across it in characters), above
 // a horizontal one at its left.
 std::string mark_settings(const Panel& panel, const Range& xr, const Range& yr, bool dumb) {
@@ -157,7 +158,7 @@ std::string mark_settings(const Panel& panel, const Range& xr, const Range& yr, 
     else
       s += "set arrow " + id + " from graph 0, first " + at + " to graph 1, first " + at + line;
     if (m.text.empty()) continue;
-    const std::string ground = dumb ? " front\n" : " front boxed textcolor rgb '#333333'\n";
+    const std::string ground = dumb ? " front\n" : " back boxed textcolor rgb '#333333'\n";
     if (m.across_x && dumb)  // characters cannot turn: across, halfway up
       s += "set label " + id + " " + label(m.text) + " at " + at +
            ", graph 0.5 left offset character 2, 0" + ground;
@@ -264,7 +265,7 @@ std::string build_script(const Figure& f, const std::string& terminal,
   s += "set multiplot layout " + std::to_string(f.rows) + "," + std::to_string(f.cols);
   if (!f.title.empty()) s += " title " + label(f.title);
   s += "\n";
-  // The text of marks stands on a white ground.
+  // The text of marks stands on a white ground, drawn before the curves.
   s += "set style textbox opaque noborder margins 1, 1\n";
 
   const bool dumb = draws_characters(terminal);
