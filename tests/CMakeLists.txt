@@ -78,6 +78,19 @@ if(CLYDE_BENCH)
   target_link_libraries(beam_bench PRIVATE clyde_session clyde_blocks benchmark::benchmark)
   add_test(NAME bench.beam COMMAND beam_bench --benchmark_min_time=0.01)
   set_tests_properties(bench.beam PROPERTIES LABELS bench)
+  # The arm's right-hand side against the parsed closed form (n = 3) and
+  # with mq against without (n = 128): times here, instructions per call
+  # (callgrind) in bench.rhs_instructions, which fails above 1.3 and 1.05.
+  add_executable(arm_rhs_bench bench/arm_rhs_bench.cpp blocks/support/random_chain.cpp)
+  target_link_libraries(arm_rhs_bench PRIVATE clyde_session clyde_blocks clyde_test_tree
+                        benchmark::benchmark)
+  target_compile_definitions(arm_rhs_bench PRIVATE CLYDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME bench.arm_rhs COMMAND arm_rhs_bench --benchmark_min_time=0.01)
+  set_tests_properties(bench.arm_rhs PROPERTIES LABELS bench)
+  add_test(NAME bench.rhs_instructions
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/bench/rhs_instructions.sh
+                   $<TARGET_FILE:arm_rhs_bench> 1.3 1.05)
+  set_tests_properties(bench.rhs_instructions PROPERTIES LABELS bench SKIP_RETURN_CODE 77)
   # Fails when set-up or disp grows faster than linearly in the model.
   add_executable(model_size_bench bench/model_size_bench.cpp blocks/support/random_chain.cpp)
   target_link_libraries(model_size_bench PRIVATE clyde_session clyde_blocks clyde_test_tree
