@@ -91,9 +91,15 @@ ArmBlock::ArmBlock(arm::Chain chain, bool with_mq, bool joint_parameters)
   end_unit_ = declare_unit(end_);
   std::vector<int> dynamics;
   for (const Joint& j : joints_) dynamics.insert(dynamics.end(), {j.qdd, j.dq, j.dqd});
-  dynamics.insert(dynamics.end(), m_.begin(), m_.end());
-  dynamics.insert(dynamics.end(), q_bias_.begin(), q_bias_.end());
   declare_unit(dynamics);
+  // M and Q in a unit of their own: no derivative reads them, so the model
+  // computes them at store points (and for whatever reads them), not in
+  // every right-hand side (O(n^2) against the dynamics' O(n)).
+  if (with_mq_) {
+    std::vector<int> mq(m_);
+    mq.insert(mq.end(), q_bias_.begin(), q_bias_.end());
+    mq_unit_ = declare_unit(mq);
+  }
 
   q_.resize(n);
   qd_.resize(n);
@@ -134,10 +140,17 @@ void ArmBlock::evaluate(int unit, interp::BlockValues& v) {
     for (int a = 0; a < 3; ++a) v.set(end_[a], e(a));
     return;
   }
-  for (int i = 0; i < n; ++i) {
-    qd_(i) = v.get(joints_[i].qd);
-    tau_(i) = v.get(joints_[i].tau);
+  for (int i = 0; i < n; ++i) qd_(i) = v.get(joints_[i].qd);
+  if (unit == mq_unit_) {
+    arm::mass_matrix(chain_, ws_, q_, mass_matrix_);
+    arm::bias(chain_, ws_, q_, qd_, bias_);
+    for (int i = 0; i < n; ++i) {
+      for (int c = 0; c < n; ++c) v.set(m_[i * n + c], mass_matrix_(i, c));
+      v.set(q_bias_[i], bias_(i));
+    }
+    return;
   }
+  for (int i = 0; i < n; ++i) tau_(i) = v.get(joints_[i].tau);
   try {
     arm::forward_dynamics(chain_, ws_, q_, qd_, tau_, qdd_);
   } catch (const std::domain_error&) {
@@ -149,14 +162,6 @@ void ArmBlock::evaluate(int unit, interp::BlockValues& v) {
     v.set(joints_[i].qdd, qdd_(i));
     v.set(joints_[i].dq, qd_(i));
     v.set(joints_[i].dqd, qdd_(i));
-  }
-  if (with_mq_) {
-    arm::mass_matrix(chain_, ws_, q_, mass_matrix_);
-    arm::bias(chain_, ws_, q_, qd_, bias_);
-    for (int i = 0; i < n; ++i) {
-      for (int c = 0; c < n; ++c) v.set(m_[i * n + c], mass_matrix_(i, c));
-      v.set(q_bias_[i], bias_(i));
-    }
   }
 }
 

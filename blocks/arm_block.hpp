@@ -23,7 +23,9 @@ namespace clyde::blocks {
 //              none of m, b, k, c, me may be negative
 //   with `mq`: auxiliaries M_i_j and Q_i (eq. 2-14), named with underscores
 //              (M_1_2, Q_1) since names are case-insensitive and q1 is taken.
-// The end point depends on the states only; qdd on the torques too.
+// The end point depends on the states only; qdd on the torques too. Three
+// units: the end point, the dynamics (qdd and the derivatives), and M and
+// Q, which only store points and what reads them need.
 class ArmBlock : public interp::Block {
  public:
   // `with_mq` adds M and Q as auxiliary variables. Without
@@ -58,7 +60,7 @@ class ArmBlock : public interp::Block {
   bool joint_parameters_;
   int gx_ = -1, gy_ = -1, gz_ = -1, end_mass_ = -1;
   std::vector<int> end_;  // ex ey ez
-  int end_unit_ = -1;
+  int end_unit_ = -1, mq_unit_ = -1;  // the end point; M and Q (with mq)
   bool with_mq_;
   std::vector<int> m_, q_bias_;  // M_i_j (row-major) and Q_i, when with_mq_
   Eigen::VectorXd q_, qd_, tau_, qdd_, bias_;
