@@ -91,7 +91,7 @@ ArmBlock::ArmBlock(arm::Chain chain, bool with_mq, bool joint_parameters)
   end_unit_ = declare_unit(end_);
   std::vector<int> dynamics;
   for (const Joint& j : joints_) dynamics.insert(dynamics.end(), {j.qdd, j.dq, j.dqd});
-  declare_unit(dynamics);
+  dynamics_unit_ = declare_unit(dynamics);
   // M and Q in a unit of their own: no derivative reads them, so the model
   // computes them at store points (and for whatever reads them), not in
   // every right-hand side (O(n^2) against the dynamics' O(n)).
@@ -101,6 +101,7 @@ ArmBlock::ArmBlock(arm::Chain chain, bool with_mq, bool joint_parameters)
     mq_unit_ = declare_unit(mq);
   }
 
+  arm::prepare_dynamics(chain_, ws_);  // on_start prepares again for each run's parameters
   q_.resize(n);
   qd_.resize(n);
   tau_.resize(n);
@@ -111,7 +112,10 @@ ArmBlock::ArmBlock(arm::Chain chain, bool with_mq, bool joint_parameters)
 
 std::string ArmBlock::on_start(interp::BlockValues& v) {
   if (std::string e = update_chain(v); !e.empty()) return e;
-  return arm::check(chain_);
+  if (std::string e = arm::check(chain_); !e.empty()) return e;
+  // The chain stays as it is for the run: derive its constants once.
+  arm::prepare_dynamics(chain_, ws_);
+  return "";
 }
 
 std::string ArmBlock::update_chain(interp::BlockValues& v) {
@@ -134,14 +138,15 @@ std::string ArmBlock::update_chain(interp::BlockValues& v) {
 
 void ArmBlock::evaluate(int unit, interp::BlockValues& v) {
   const int n = static_cast<int>(joints_.size());
-  for (int i = 0; i < n; ++i) q_(i) = v.get(joints_[i].q);
+  if (unit != dynamics_unit_)
+    for (int i = 0; i < n; ++i) q_(i) = v.get(joints_[i].q);
   if (unit == end_unit_) {
     const Eigen::Vector3d e = arm::end_position(chain_, ws_, q_);
     for (int a = 0; a < 3; ++a) v.set(end_[a], e(a));
     return;
   }
-  for (int i = 0; i < n; ++i) qd_(i) = v.get(joints_[i].qd);
   if (unit == mq_unit_) {
+    for (int i = 0; i < n; ++i) qd_(i) = v.get(joints_[i].qd);
     arm::mass_matrix(chain_, ws_, q_, mass_matrix_);
     arm::bias(chain_, ws_, q_, qd_, bias_);
     for (int i = 0; i < n; ++i) {
@@ -150,18 +155,24 @@ void ArmBlock::evaluate(int unit, interp::BlockValues& v) {
     }
     return;
   }
-  for (int i = 0; i < n; ++i) tau_(i) = v.get(joints_[i].tau);
+  for (int i = 0; i < n; ++i) {  // one pass over the joints' slots
+    const Joint& j = joints_[i];
+    q_(i) = v.get(j.q);
+    qd_(i) = v.get(j.qd);
+    tau_(i) = v.get(j.tau);
+  }
   try {
-    arm::forward_dynamics(chain_, ws_, q_, qd_, tau_, qdd_);
+    arm::forward_dynamics_prepared(chain_, ws_, q_, qd_, tau_, qdd_);
   } catch (const std::domain_error&) {
     // A joint that moves no inertia has no acceleration: the solver is told
     // by the non-finite value and reports it.
     qdd_.setConstant(std::nan(""));
   }
   for (int i = 0; i < n; ++i) {
-    v.set(joints_[i].qdd, qdd_(i));
-    v.set(joints_[i].dq, qd_(i));
-    v.set(joints_[i].dqd, qdd_(i));
+    const Joint& j = joints_[i];
+    v.set(j.qdd, qdd_(i));
+    v.set(j.dq, qd_(i));
+    v.set(j.dqd, qdd_(i));
   }
 }
 

@@ -60,7 +60,7 @@ class ArmBlock : public interp::Block {
   bool joint_parameters_;
   int gx_ = -1, gy_ = -1, gz_ = -1, end_mass_ = -1;
   std::vector<int> end_;  // ex ey ez
-  int end_unit_ = -1, mq_unit_ = -1;  // the end point; M and Q (with mq)
+  int end_unit_ = -1, dynamics_unit_ = -1, mq_unit_ = -1;  // mq_unit_ only with mq
   bool with_mq_;
   std::vector<int> m_, q_bias_;  // M_i_j (row-major) and Q_i, when with_mq_
   Eigen::VectorXd q_, qd_, tau_, qdd_, bias_;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -21,17 +22,27 @@ std::string joints_text(Eigen::Index n) {
   return std::to_string(n) + (n == 1 ? " joint" : " joints");
 }
 
-void check_workspace(const Chain& chain, const Workspace& ws) {
-  if (ws.n != chain.joints())
-    throw std::invalid_argument("the workspace is for " + joints_text(ws.n) + "; the chain has " +
-                                joints_text(chain.joints()) + " (make it with Workspace(chain))");
+// The checks are inline and their messages out of line: a right-hand side
+// of a small arm pays a comparison for each.
+[[noreturn, gnu::noinline]] void workspace_error(const Chain& chain, const Workspace& ws) {
+  throw std::invalid_argument("the workspace is for " + joints_text(ws.n) + "; the chain has " +
+                              joints_text(chain.joints()) + " (make it with Workspace(chain))");
 }
 
-void check_size(const char* name, Eigen::Index size, int n) {
-  if (size != n)
-    throw std::invalid_argument(std::string(name) + " has " + std::to_string(size) +
-                                (size == 1 ? " entry" : " entries") + "; the chain has " +
-                                joints_text(n));
+inline void check_workspace(const Chain& chain, const Workspace& ws) {
+  if (ws.n != chain.joints()) [[unlikely]]
+    workspace_error(chain, ws);
+}
+
+[[noreturn, gnu::noinline]] void size_error(const char* name, Eigen::Index size, int n) {
+  throw std::invalid_argument(std::string(name) + " has " + std::to_string(size) +
+                              (size == 1 ? " entry" : " entries") + "; the chain has " +
+                              joints_text(n));
+}
+
+inline void check_size(const char* name, Eigen::Index size, int n) {
+  if (size != n) [[unlikely]]
+    size_error(name, size, n);
 }
 
 void check_matrix(const char* name, Eigen::Index rows, Eigen::Index cols, int n) {
@@ -122,31 +133,6 @@ Vector6d force_to_parent(const Mat3& r, const Vec3& p_star, const Vector6d& f) {
   return out;
 }
 
-// X' I X for X from frame i-1 to frame i: shift the origin from o_i to
-// o_(i-1) (still on frame i's axes), then rotate the blocks into frame i-1.
-Matrix6d inertia_to_parent(const Mat3& r, const Vec3& p_star, const Matrix6d& in) {
-  const Mat3 a = in.topLeftCorner<3, 3>(), b = in.topRightCorner<3, 3>();
-  const Mat3 c = in.bottomRightCorner<3, 3>();
-  const Mat3 px = skew(p_star);
-  const Mat3 pxc = px * c;
-  const Mat3 b_shift = b + pxc;
-  const Mat3 a_shift = a + px * b.transpose() - b * px - pxc * px;
-  Matrix6d out;
-  out.topLeftCorner<3, 3>() = r * a_shift * r.transpose();
-  out.topRightCorner<3, 3>() = r * b_shift * r.transpose();
-  out.bottomLeftCorner<3, 3>() = out.topRightCorner<3, 3>().transpose();
-  out.bottomRightCorner<3, 3>() = r * c * r.transpose();
-  return out;
-}
-
-// Motion cross product v x m.
-Vector6d cross_motion(const Vector6d& v, const Vector6d& m) {
-  Vector6d out;
-  out.head<3>() = v.head<3>().cross(m.head<3>());
-  out.tail<3>() = v.head<3>().cross(m.tail<3>()) + v.tail<3>().cross(m.head<3>());
-  return out;
-}
-
 // Force cross product v x* f.
 Vector6d cross_force(const Vector6d& v, const Vector6d& f) {
   Vector6d out;
@@ -164,6 +150,176 @@ Matrix6d spatial_inertia(double m, const Vec3& h, const Mat3& j) {
   out.bottomLeftCorner<3, 3>() = hx.transpose();
   out.bottomRightCorner<3, 3>() = m * Mat3::Identity();
   return out;
+}
+
+// --- joint frames ------------------------------------------------------------------
+//
+// From joint frame i-1 to joint frame i (Workspace::joint_inertia) four
+// steps: along x by a_(i-1) and about x by alpha_(i-1) (to DH frame i-1),
+// about z by theta_i and along z by d_i. A motion vector goes to the child
+// through them in that order; a force or an inertia to the parent in the
+// reverse order. A step that an exact zero makes the identity is skipped,
+// and a quarter-turn twist is a swap with a sign, so planar and
+// axis-aligned chains multiply by no zeros.
+
+// A twist's cosine and sine, exact where alpha is a multiple of pi/2.
+void twist(double alpha, double& c, double& s) {
+  constexpr double quarter = std::numbers::pi / 2;
+  if (alpha == 0) c = 1, s = 0;
+  else if (alpha == quarter) c = 0, s = 1;
+  else if (alpha == -quarter) c = 0, s = -1;
+  else if (alpha == 2 * quarter || alpha == -2 * quarter) c = -1, s = 0;
+  else c = std::cos(alpha), s = std::sin(alpha);
+}
+
+// The planes a joint frame turns in: about z, (x, y); about x, (y, z).
+constexpr int kAboutZ = 0, kAboutX = 1;
+
+// A symmetric spatial inertia into the parent's axes, R I R' with R
+// turning the planes (i, i+1) and (i+3, i+4) by [c -s; s c]: the rows of
+// the turned planes against the two other columns, and the 4x4 block of
+// the planes as three 2x2 blocks; the rest is left as it is, and the lower
+// triangle mirrors the upper.
+template <int I>
+void inertia_turn(Matrix6d& m, double c, double s) {
+  if (s == 0 && c == 1) return;
+  constexpr int O = (I + 2) % 3;  // the axis turned about
+  if (c == 0) {  // a quarter turn (s = +-1): R X R' = [x11 -x10; -x01 x00], no products
+    for (int q : {O, O + 3})
+      for (int k : {I, I + 3}) {
+        const double x = m(k, q), y = m(k + 1, q);
+        m(k, q) = m(q, k) = -s * y;
+        m(k + 1, q) = m(q, k + 1) = s * x;
+      }
+    auto quarter = [&](int r, int t) {
+      const double x00 = m(r, t), x01 = m(r, t + 1), x10 = m(r + 1, t), x11 = m(r + 1, t + 1);
+      m(r, t) = x11;
+      m(r, t + 1) = -x10;
+      m(r + 1, t) = -x01;
+      m(r + 1, t + 1) = x00;
+    };
+    quarter(I, I);
+    quarter(I, I + 3);
+    quarter(I + 3, I + 3);
+    m.block<2, 2>(I + 3, I) = m.block<2, 2>(I, I + 3).transpose();
+    return;
+  }
+  for (int q : {O, O + 3})
+    for (int k : {I, I + 3}) {
+      const double x = m(k, q), y = m(k + 1, q);
+      m(k, q) = m(q, k) = c * x - s * y;
+      m(k + 1, q) = m(q, k + 1) = s * x + c * y;
+    }
+  auto block = [&](int r, int t) {  // rows r, r+1; columns t, t+1: R X R'
+    const double y00 = c * m(r, t) - s * m(r + 1, t), y01 = c * m(r, t + 1) - s * m(r + 1, t + 1);
+    const double y10 = s * m(r, t) + c * m(r + 1, t), y11 = s * m(r, t + 1) + c * m(r + 1, t + 1);
+    m(r, t) = c * y00 - s * y01;
+    m(r, t + 1) = s * y00 + c * y01;
+    m(r + 1, t) = c * y10 - s * y11;
+    m(r + 1, t + 1) = s * y10 + c * y11;
+  };
+  block(I, I);
+  block(I, I + 3);
+  block(I + 3, I + 3);
+  m.block<2, 2>(I + 3, I) = m.block<2, 2>(I, I + 3).transpose();
+}
+
+// A force into the parent's axes: R n, R f.
+template <int I>
+void force_turn(Vector6d& f, double c, double s) {
+  if (s == 0 && c == 1) return;
+  for (int k : {I, I + 3}) {
+    const double x = f[k], y = f[k + 1];
+    f[k] = c * x - s * y;
+    f[k + 1] = s * x + c * y;
+  }
+}
+
+// A motion vector into the child's axes: R' w, R' v.
+template <int I>
+void motion_turn(Vector6d& m, double c, double s) {
+  if (s == 0 && c == 1) return;
+  for (int k : {I, I + 3}) {
+    const double x = m[k], y = m[k + 1];
+    m[k] = c * x + s * y;
+    m[k + 1] = c * y - s * x;
+  }
+}
+
+// The origin moved by p = a e_axis: an inertia to the parent's origin,
+// [A + px B' - B px - px C px, B + px C; ., C] (px = p x, with B the
+// unshifted one), the skew matrix's two entries written out.
+template <int Axis>
+void inertia_shift(Matrix6d& m, double a) {
+  if (a == 0) return;
+  constexpr int u = (Axis + 1) % 3, w = (Axis + 2) % 3;  // px(u, w) = -a, px(w, u) = a
+  Mat3 b = m.topRightCorner<3, 3>();
+  const Mat3 c = m.bottomRightCorner<3, 3>();
+  Mat3 p = Mat3::Zero();  // px B'; B px = -p'
+  for (int q = 0; q < 3; ++q) {
+    p(u, q) = -a * b(q, w);
+    p(w, q) = a * b(q, u);
+  }
+  Mat3 top = m.topLeftCorner<3, 3>() + p + p.transpose();
+  const double aa = a * a;  // px C px: only its (u, w) block
+  top(u, u) += aa * c(w, w);
+  top(w, w) += aa * c(u, u);
+  top(u, w) -= aa * c(w, u);
+  top(w, u) -= aa * c(u, w);
+  m.topLeftCorner<3, 3>() = top;
+  b.row(u) -= a * c.row(w);
+  b.row(w) += a * c.row(u);
+  m.topRightCorner<3, 3>() = b;
+  m.bottomLeftCorner<3, 3>() = b.transpose();
+}
+
+// A force to the parent's origin: n + p x f, for p = (0, 0, d) and (a, 0, 0).
+void force_along_z(Vector6d& f, double d) {
+  if (d == 0) return;
+  f[0] -= d * f[4];
+  f[1] += d * f[3];
+}
+void force_along_x(Vector6d& f, double a) {
+  if (a == 0) return;
+  f[1] -= a * f[5];
+  f[2] += a * f[4];
+}
+
+// A motion vector at the child's origin: v - p x w.
+void motion_along_z(Vector6d& m, double d) {
+  if (d == 0) return;
+  m[3] += d * m[1];
+  m[4] -= d * m[0];
+}
+void motion_along_x(Vector6d& m, double a) {
+  if (a == 0) return;
+  m[4] += a * m[2];
+  m[5] -= a * m[1];
+}
+
+// Joint frame i-1 (or the base, for i = 0) to joint frame i.
+[[gnu::always_inline]] inline void motion_to_joint(const Chain& chain, const Workspace& ws, int i, Vector6d& m) {
+  if (i > 0) {
+    motion_along_x(m, chain.links[i - 1].a);
+    motion_turn<kAboutX>(m, ws.cos_twist[i - 1], ws.sin_twist[i - 1]);
+  }
+  motion_turn<kAboutZ>(m, ws.cos_joint[i], ws.sin_joint[i]);
+  motion_along_z(m, ws.offset[i]);
+}
+
+// Joint frame i to joint frame i-1 (i > 0): a force, and an inertia.
+void force_to_parent_joint(const Chain& chain, const Workspace& ws, int i, Vector6d& f) {
+  force_along_z(f, ws.offset[i]);
+  force_turn<kAboutZ>(f, ws.cos_joint[i], ws.sin_joint[i]);
+  force_turn<kAboutX>(f, ws.cos_twist[i - 1], ws.sin_twist[i - 1]);
+  force_along_x(f, chain.links[i - 1].a);
+}
+void to_parent_joint(const Chain& chain, const Workspace& ws, int i, Matrix6d& in, Vector6d& f) {
+  inertia_shift<2>(in, ws.offset[i]);
+  inertia_turn<kAboutZ>(in, ws.cos_joint[i], ws.sin_joint[i]);
+  inertia_turn<kAboutX>(in, ws.cos_twist[i - 1], ws.sin_twist[i - 1]);
+  inertia_shift<0>(in, chain.links[i - 1].a);
+  force_to_parent_joint(chain, ws, i, f);
 }
 
 // --- recursive Newton-Euler ------------------------------------------------------
@@ -249,7 +405,9 @@ Workspace::Workspace(int joints) : n(joints), llt(std::max(joints, 0)) {
   vd.resize(size);
   force.resize(size);
   torque.resize(size);
-  s.resize(size);
+  cos_twist.resize(size);
+  sin_twist.resize(size);
+  joint_inertia.resize(size);
   v.resize(size);
   c.resize(size);
   p_a.resize(size);
@@ -258,6 +416,9 @@ Workspace::Workspace(int joints) : n(joints), llt(std::max(joints, 0)) {
   i_a.resize(size);
   d.resize(size);
   u.resize(size);
+  cos_joint.resize(size);
+  sin_joint.resize(size);
+  offset.resize(size);
   // LLT(size) leaves its status unset, and copying a Workspace would read
   // it; one factorisation sets it (and sizes the storage).
   m.setIdentity(joints, joints);
@@ -339,55 +500,132 @@ void mass_matrix(const Chain& chain, Workspace& ws, VectorIn q, MatrixOut m) {
   }
 }
 
+void prepare_dynamics(const Chain& chain, Workspace& ws) {
+  check_workspace(chain, ws);
+  body_inertias(chain, ws);
+  for (int i = 0; i < ws.n; ++i) {
+    const Link& l = chain.links[i];
+    twist(l.alpha, ws.cos_twist[i], ws.sin_twist[i]);
+    // About o_i on frame i's axes, then to joint frame i: the reverse of
+    // its steps to frame i (along x by a_i, about x by alpha_i).
+    Matrix6d in = spatial_inertia(ws.mass[i], ws.moment[i], ws.rot_inertia[i]);
+    inertia_turn<kAboutX>(in, ws.cos_twist[i], ws.sin_twist[i]);
+    inertia_shift<0>(in, l.a);
+    ws.joint_inertia[i] = in;
+  }
+}
+
 void forward_dynamics(const Chain& chain, Workspace& ws, VectorIn q, VectorIn qd, VectorIn tau,
                       VectorOut qdd) {
+  prepare_dynamics(chain, ws);
+  forward_dynamics_prepared(chain, ws, q, qd, tau, qdd);
+}
+
+// Featherstone's three passes in the joint frames, where S is e_z (angular
+// for a revolute joint, linear for a prismatic one): U is a column of I^A
+// and D one of its entries.
+void forward_dynamics_prepared(const Chain& chain, Workspace& ws, VectorIn q, VectorIn qd,
+                               VectorIn tau, VectorOut qdd) {
   const int n = chain.joints();
   check_workspace(chain, ws);
   check_size("q", q.size(), n);
   check_size("qd", qd.size(), n);
   check_size("tau", tau.size(), n);
   check_size("qdd", qdd.size(), n);
-  joint_kinematics(chain, ws, q.data());
-  body_inertias(chain, ws);
+  // The workspace's arrays, once (stores through them cannot move them).
+  Vector6d *const vel = ws.v.data(), *const c_all = ws.c.data(), *const p_a = ws.p_a.data();
+  Vector6d *const u_all = ws.u_vec.data();
+  Matrix6d* const i_all = ws.i_a.data();
+  const Matrix6d* const body = ws.joint_inertia.data();
+  double *const d_all = ws.d.data(), *const u_sc = ws.u.data();
 
-  // Pass 1, outwards: velocities, velocity-product accelerations c_i, and
-  // each body's own inertia and bias force.
+  // Pass 1, outwards: the joint frames, velocities, velocity-product
+  // accelerations c_i = v_i x S qd_i, and each body's bias force.
   for (int i = 0; i < n; ++i) {
-    ws.s[i] = motion_subspace(chain.links[i], ws.axis[i], ws.p_star[i]);
-    const Vector6d v_joint = ws.s[i] * qd[i];
-    ws.v[i] = i == 0 ? v_joint : Vector6d(motion_to_child(ws.rot[i], ws.p_star[i], ws.v[i - 1]) + v_joint);
-    ws.c[i] = cross_motion(ws.v[i], v_joint);
-    ws.i_a[i] = spatial_inertia(ws.mass[i], ws.moment[i], ws.rot_inertia[i]);
-    ws.p_a[i] = cross_force(ws.v[i], ws.i_a[i] * ws.v[i]);
+    const Link& l = chain.links[i];
+    const bool rev = revolute(l);
+    const double theta = rev ? l.theta + q[i] : l.theta;
+    ws.cos_joint[i] = std::cos(theta);
+    ws.sin_joint[i] = std::sin(theta);
+    ws.offset[i] = rev ? l.d : l.d + q[i];
+    Vector6d v = Vector6d::Zero();  // the base does not move
+    if (i > 0) {
+      v = vel[i - 1];
+      motion_to_joint(chain, ws, i, v);
+    }
+    const double r = qd[i];
+    const int k = rev ? 2 : 5;
+    v[k] += r;
+    vel[i] = v;
+    Vector6d& c = c_all[i];  // v x e_k r: zero but for entries 0, 1, 3, 4
+    c[0] = rev ? v[1] * r : 0;
+    c[1] = rev ? -v[0] * r : 0;
+    c[2] = 0;
+    c[3] = (rev ? v[4] : v[1]) * r;
+    c[4] = -(rev ? v[3] : v[0]) * r;
+    c[5] = 0;
+    // I v; at the base joint v = e_k r, so I v is a column.
+    p_a[i] = cross_force(v, i == 0 ? Vector6d(body[0].col(k) * r) : Vector6d(body[i] * v));
   }
 
-  // Pass 2, inwards: articulated inertias and bias forces.
+  // Pass 2, inwards: articulated inertias (the tip's is its own; each
+  // child sets its parent's) and bias forces.
   for (int i = n - 1; i >= 0; --i) {
     const Link& l = chain.links[i];
-    ws.u_vec[i] = ws.i_a[i] * ws.s[i];
-    ws.d[i] = ws.s[i].dot(ws.u_vec[i]);
-    ws.u[i] = tau[i] - joint_terms(l, q[i], qd[i]) - ws.s[i].dot(ws.p_a[i]);
-    if (!(ws.d[i] > 0))
+    const int k = revolute(l) ? 2 : 5;
+    const Matrix6d& i_a = i == n - 1 ? body[i] : i_all[i];
+    // At the base joint only U = I^A e_k is needed; its child set it.
+    const Vector6d u_vec = i == 0 && n > 1 ? u_all[0] : Vector6d(i_a.col(k));
+    u_all[i] = u_vec;
+    const double d = u_vec[k];
+    d_all[i] = d;
+    const double u = tau[i] - joint_terms(l, q[i], qd[i]) - p_a[i][k];
+    u_sc[i] = u;
+    if (!(d > 0))
       throw std::domain_error("joint " + std::to_string(i + 1) +
                               " moves no inertia: the links beyond it are massless along its "
                               "motion, so its acceleration is undefined");
     if (i > 0) {
-      const double inv_d = 1 / ws.d[i];
-      const Matrix6d i_art = ws.i_a[i] - (inv_d * ws.u_vec[i]) * ws.u_vec[i].transpose();
-      const Vector6d p_art = ws.p_a[i] + i_art * ws.c[i] + ws.u_vec[i] * (ws.u[i] * inv_d);
-      ws.i_a[i - 1] += inertia_to_parent(ws.rot[i], ws.p_star[i], i_art);
-      ws.p_a[i - 1] += force_to_parent(ws.rot[i], ws.p_star[i], p_art);
+      const double inv_d = 1 / d;
+      const Vector6d& c = c_all[i];
+      // p^A + I^a c + U u / D, with I^a = I^A - U U' / D, I^a c = I^A c -
+      // U (U' c) / D and c's zeros left out.
+      const double uc = u_vec[0] * c[0] + u_vec[1] * c[1] + u_vec[3] * c[3] + u_vec[4] * c[4];
+      Vector6d p_art = p_a[i] + i_a.col(0) * c[0] + i_a.col(1) * c[1] + i_a.col(3) * c[3] +
+                       i_a.col(4) * c[4] + u_vec * ((u - uc) * inv_d);
+      if (i > 1) {
+        Matrix6d i_art = i_a - (inv_d * u_vec) * u_vec.transpose();
+        to_parent_joint(chain, ws, i, i_art, p_art);
+        i_all[i - 1] = body[i - 1] + i_art;
+      } else {
+        // The base joint needs only U_0 = I^A_0 e_k of its articulated
+        // inertia: X' I^a X e_k, one column, not the whole transform.
+        Vector6d e = Vector6d::Zero();
+        const int k0 = revolute(chain.links[0]) ? 2 : 5;
+        e[k0] = 1;
+        motion_to_joint(chain, ws, 1, e);
+        Vector6d col = i_a * e - u_vec * (u_vec.dot(e) * inv_d);
+        force_to_parent_joint(chain, ws, 1, col);
+        u_all[0] = body[0].col(k0) + col;
+        // Of the bias force only its e_k part counts, (X' p) . e_k = p . X e_k.
+        p_a[0][k0] += p_art.dot(e);
+      }
+      if (i > 1) p_a[i - 1] += p_art;
     }
   }
 
   // Pass 3, outwards: accelerations; gravity as the base accelerating up.
-  Vector6d a_base;
-  a_base << Vec3::Zero(), -chain.gravity;
+  Vector6d a;
+  a.head<3>().setZero();
+  a.tail<3>() = -chain.gravity;
   for (int i = 0; i < n; ++i) {
-    const Vector6d a_prev = motion_to_child(ws.rot[i], ws.p_star[i], i == 0 ? a_base : ws.acc[i - 1]);
-    const Vector6d a = a_prev + ws.c[i];
-    qdd[i] = (ws.u[i] - ws.u_vec[i].dot(a)) / ws.d[i];
-    ws.acc[i] = a + ws.s[i] * qdd[i];
+    const int k = revolute(chain.links[i]) ? 2 : 5;
+    motion_to_joint(chain, ws, i, a);
+    a += c_all[i];
+    const double acc = (u_sc[i] - u_all[i].dot(a)) / d_all[i];
+    qdd[i] = acc;
+    a[k] += acc;
+    ws.acc[i] = a;
   }
 }
 

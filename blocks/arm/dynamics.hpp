@@ -35,12 +35,21 @@ struct Workspace {
   std::vector<Eigen::Matrix3d> rot_inertia;
   // Newton-Euler.
   std::vector<Eigen::Vector3d> w, wd, vd, force, torque;
-  // Articulated-body algorithm (Featherstone's names): motion subspace S,
-  // velocity v, velocity-product acceleration c, bias force p^A, U = I^A S,
-  // acceleration a, articulated inertia I^A, D = S' U, u = tau - S' p^A.
-  std::vector<Vector6d> s, v, c, p_a, u_vec, acc;
+  // What prepare_dynamics derives from the chain, constant while it is:
+  // each link's twist alpha as cosine and sine (exactly 1, 0 or -1 for
+  // alpha = 0, +-pi/2, +-pi, so that axis-aligned twists skip their
+  // multiplications), and link i's rigid-body inertia (end mass included)
+  // in joint frame i: frame i-1 turned by theta_i and moved by d_i along
+  // its z, where the joint's axis is z (S = e_z) and link i is fixed.
+  std::vector<double> cos_twist, sin_twist;
+  std::vector<Matrix6d> joint_inertia;
+  // Articulated-body algorithm (Featherstone's names), in the joint frames:
+  // velocity v, velocity-product acceleration c, bias force p^A,
+  // acceleration a, articulated inertia I^A, U = I^A S, D = S' U,
+  // u = tau - S' p^A; the joint angle's cosine and sine, the joint offset.
+  std::vector<Vector6d> v, c, p_a, u_vec, acc;
   std::vector<Matrix6d> i_a;
-  std::vector<double> d, u;
+  std::vector<double> d, u, cos_joint, sin_joint, offset;
   // Mass matrix, its factorisation and an n-vector, for the CRBA solve.
   Eigen::MatrixXd m;
   Eigen::LLT<Eigen::MatrixXd> llt;
@@ -85,6 +94,16 @@ void gravity_torque(const Chain& chain, Workspace& ws, VectorIn q, VectorOut g);
 // nothing with inertia (the acceleration is then undefined).
 void forward_dynamics(const Chain& chain, Workspace& ws, VectorIn q, VectorIn qd, VectorIn tau,
                       VectorOut qdd);
+
+// What forward_dynamics_prepared needs of the chain, into ws (see
+// Workspace::cos_twist); again whenever the chain changes.
+void prepare_dynamics(const Chain& chain, Workspace& ws);
+
+// forward_dynamics for a workspace that prepare_dynamics prepared for this
+// chain since it last changed: the same numbers, without deriving the
+// chain's constants again (one sine and cosine a joint, no inertia set up).
+void forward_dynamics_prepared(const Chain& chain, Workspace& ws, VectorIn q, VectorIn qd,
+                               VectorIn tau, VectorOut qdd);
 
 // The same by M from mass_matrix and a Cholesky solve, O(n^3); for checking.
 void forward_dynamics_crba(const Chain& chain, Workspace& ws, VectorIn q, VectorIn qd,
