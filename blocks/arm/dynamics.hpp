@@ -15,8 +15,10 @@ using Vector6d = Eigen::Matrix<double, 6, 1>;  // spatial: (angular; linear)
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
 // Scratch space sized for a chain, reused across calls so that the
-// algorithms allocate nothing (Pinocchio's Data). It caches no parameters:
-// a chain may change between calls as long as its number of joints does not.
+// algorithms allocate nothing (Pinocchio's Data). The functions taking a
+// chain derive what they need of it in every call, so a chain may change
+// between calls as long as its number of joints does not; only
+// forward_dynamics_prepared relies on what prepare_dynamics kept.
 // Entry i belongs to link i + 1; vectors are in that link's frame.
 struct Workspace {
   explicit Workspace(const Chain& chain);
@@ -45,8 +47,10 @@ struct Workspace {
   std::vector<Matrix6d> joint_inertia;
   // Articulated-body algorithm (Featherstone's names), in the joint frames:
   // velocity v, velocity-product acceleration c, bias force p^A,
-  // acceleration a, articulated inertia I^A, U = I^A S, D = S' U,
-  // u = tau - S' p^A; the joint angle's cosine and sine, the joint offset.
+  // acceleration a, articulated inertia I^A (set for the links between the
+  // base and the tip only: the tip's is its joint_inertia, and of the first
+  // only U and S' p^A are needed), U = I^A S, D = S' U, u = tau - S' p^A; the joint
+  // angle's cosine and sine, the joint offset d_i.
   std::vector<Vector6d> v, c, p_a, u_vec, acc;
   std::vector<Matrix6d> i_a;
   std::vector<double> d, u, cos_joint, sin_joint, offset;
