@@ -253,24 +253,30 @@ template <int Axis>
 void inertia_shift(Matrix6d& m, double a) {
   if (a == 0) return;
   constexpr int u = (Axis + 1) % 3, w = (Axis + 2) % 3;  // px(u, w) = -a, px(w, u) = a
-  Mat3 b = m.topRightCorner<3, 3>();
-  const Mat3 c = m.bottomRightCorner<3, 3>();
-  Mat3 p = Mat3::Zero();  // px B'; B px = -p'
+  // px B' has rows u = -a B(:, w)' and w = a B(:, u)' (row e is zero),
+  // and B px = -(px B')'; px C px has only its (u, w) block.
+  constexpr int e = Axis;
+  const double bw[3] = {m(0, 3 + w), m(1, 3 + w), m(2, 3 + w)};
+  const double bu[3] = {m(0, 3 + u), m(1, 3 + u), m(2, 3 + u)};
+  const double aa = a * a;
+  const double cuu = m(3 + u, 3 + u), cww = m(3 + w, 3 + w), cuw = m(3 + u, 3 + w);
+  // A + px B' - B px - px C px, upper triangle by entries, then mirrored.
+  m(u, u) += -2 * a * bw[u] + aa * cww;
+  m(w, w) += 2 * a * bu[w] + aa * cuu;
+  m(u, w) += -a * bw[w] + a * bu[u] - aa * cuw;
+  m(e, u) += -a * bw[e];
+  m(e, w) += a * bu[e];
+  m(w, u) = m(u, w);
+  m(u, e) = m(e, u);
+  m(w, e) = m(e, w);
+  // B + px C: rows u and w.
   for (int q = 0; q < 3; ++q) {
-    p(u, q) = -a * b(q, w);
-    p(w, q) = a * b(q, u);
+    const double cu = m(3 + u, 3 + q), cw = m(3 + w, 3 + q);
+    m(u, 3 + q) -= a * cw;
+    m(w, 3 + q) += a * cu;
+    m(3 + q, u) = m(u, 3 + q);
+    m(3 + q, w) = m(w, 3 + q);
   }
-  Mat3 top = m.topLeftCorner<3, 3>() + p + p.transpose();
-  const double aa = a * a;  // px C px: only its (u, w) block
-  top(u, u) += aa * c(w, w);
-  top(w, w) += aa * c(u, u);
-  top(u, w) -= aa * c(w, u);
-  top(w, u) -= aa * c(u, w);
-  m.topLeftCorner<3, 3>() = top;
-  b.row(u) -= a * c.row(w);
-  b.row(w) += a * c.row(u);
-  m.topRightCorner<3, 3>() = b;
-  m.bottomLeftCorner<3, 3>() = b.transpose();
 }
 
 // A force to the parent's origin: n + p x f, for p = (0, 0, d) and (a, 0, 0).
