@@ -15,8 +15,10 @@ using Vector6d = Eigen::Matrix<double, 6, 1>;  // spatial: (angular; linear)
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
 // Scratch space sized for a chain, reused across calls so that the
-// algorithms allocate nothing (Pinocchio's Data). It caches no parameters:
-// a chain may change between calls as long as its number of joints does not.
+// algorithms allocate nothing (Pinocchio's Data). The functions taking a
+// chain derive what they need of it in every call, so a chain may change
+// between calls as long as its number of joints does not; only
+// forward_dynamics_prepared relies on what prepare_dynamics kept.
 // Entry i belongs to link i + 1; vectors are in that link's frame.
 struct Workspace {
   explicit Workspace(const Chain& chain);
@@ -35,12 +37,23 @@ struct Workspace {
   std::vector<Eigen::Matrix3d> rot_inertia;
   // Newton-Euler.
   std::vector<Eigen::Vector3d> w, wd, vd, force, torque;
-  // Articulated-body algorithm (Featherstone's names): motion subspace S,
-  // velocity v, velocity-product acceleration c, bias force p^A, U = I^A S,
-  // acceleration a, articulated inertia I^A, D = S' U, u = tau - S' p^A.
-  std::vector<Vector6d> s, v, c, p_a, u_vec, acc;
+  // What prepare_dynamics derives from the chain, constant while it is:
+  // each link's twist alpha as cosine and sine (exactly 1, 0 or -1 for
+  // alpha = 0, +-pi/2, +-pi, so that axis-aligned twists skip their
+  // multiplications), and link i's rigid-body inertia (end mass included)
+  // in joint frame i: frame i-1 turned by theta_i and moved by d_i along
+  // its z, where the joint's axis is z (S = e_z) and link i is fixed.
+  std::vector<double> cos_twist, sin_twist;
+  std::vector<Matrix6d> joint_inertia;
+  // Articulated-body algorithm (Featherstone's names), in the joint frames:
+  // velocity v, velocity-product acceleration c, bias force p^A,
+  // acceleration a, articulated inertia I^A (set for the links between the
+  // base and the tip only: the tip's is its joint_inertia, and of the first
+  // only U and S' p^A are needed), U = I^A S, D = S' U, u = tau - S' p^A; the joint
+  // angle's cosine and sine, the joint offset d_i.
+  std::vector<Vector6d> v, c, p_a, u_vec, acc;
   std::vector<Matrix6d> i_a;
-  std::vector<double> d, u;
+  std::vector<double> d, u, cos_joint, sin_joint, offset;
   // Mass matrix, its factorisation and an n-vector, for the CRBA solve.
   Eigen::MatrixXd m;
   Eigen::LLT<Eigen::MatrixXd> llt;
@@ -85,6 +98,16 @@ void gravity_torque(const Chain& chain, Workspace& ws, VectorIn q, VectorOut g);
 // nothing with inertia (the acceleration is then undefined).
 void forward_dynamics(const Chain& chain, Workspace& ws, VectorIn q, VectorIn qd, VectorIn tau,
                       VectorOut qdd);
+
+// What forward_dynamics_prepared needs of the chain, into ws (see
+// Workspace::cos_twist); again whenever the chain changes.
+void prepare_dynamics(const Chain& chain, Workspace& ws);
+
+// forward_dynamics for a workspace that prepare_dynamics prepared for this
+// chain since it last changed: the same numbers, without deriving the
+// chain's constants again (one sine and cosine a joint, no inertia set up).
+void forward_dynamics_prepared(const Chain& chain, Workspace& ws, VectorIn q, VectorIn qd,
+                               VectorIn tau, VectorOut qdd);
 
 // The same by M from mass_matrix and a Cholesky solve, O(n^3); for checking.
 void forward_dynamics_crba(const Chain& chain, Workspace& ws, VectorIn q, VectorIn qd,
