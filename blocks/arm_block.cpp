@@ -80,12 +80,14 @@ ArmBlock::ArmBlock(arm::Chain chain, bool with_mq, bool joint_parameters)
     for (int i = 0; i < n; ++i)
       for (int c = 0; c < n; ++c)
         m_.push_back(declare_auxiliary({.name = "M_" + std::to_string(i + 1) + "_" + std::to_string(c + 1),
-                                        .doc = "mass matrix entry (eq. 2-14)"}));
+                                        .doc = "mass matrix entry (eq. 2-14)",
+                                        .depends_on = interp::no_inputs()}));
     for (int i = 0; i < n; ++i)
       // Q_i, not Qi: names are case-insensitive and qi is joint i's position.
       q_bias_.push_back(declare_auxiliary(
           {.name = "Q_" + std::to_string(i + 1),
-           .doc = "centrifugal, Coriolis, gravity and joint terms (eq. 2-14)"}));
+           .doc = "centrifugal, Coriolis, gravity and joint terms (eq. 2-14)",
+           .depends_on = interp::no_inputs()}));
   }
 
   end_unit_ = declare_unit(end_);

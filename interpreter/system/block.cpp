@@ -71,17 +71,23 @@ int Block::declare_output(OutputDecl d) {
   const int v = add({.name = std::move(d.name), .kind = BlockVarKind::Output,
                      .unit = std::move(d.unit), .doc = std::move(d.doc),
                      .depends_on = std::move(d.depends_on.inputs)});
-  // "Every input" is resolved when a unit writes the output, after the inputs are declared.
-  if (d.depends_on.all_inputs) {
-    on_all_inputs_.resize(variables_.size(), 0);
-    on_all_inputs_[static_cast<size_t>(v)] = 1;
-  }
+  note_all_inputs(v, d.depends_on.all_inputs);
   return v;
 }
 
 int Block::declare_auxiliary(AuxiliaryDecl d) {
-  return add({.name = std::move(d.name), .kind = BlockVarKind::Auxiliary, .unit = std::move(d.unit),
-              .doc = std::move(d.doc)});
+  const int v = add({.name = std::move(d.name), .kind = BlockVarKind::Auxiliary,
+                     .unit = std::move(d.unit), .doc = std::move(d.doc),
+                     .depends_on = std::move(d.depends_on.inputs)});
+  note_all_inputs(v, d.depends_on.all_inputs);
+  return v;
+}
+
+// "Every input" is resolved when a unit writes the variable, after the inputs are declared.
+void Block::note_all_inputs(int v, bool all) {
+  if (!all) return;
+  on_all_inputs_.resize(variables_.size(), 0);
+  on_all_inputs_[static_cast<size_t>(v)] = 1;
 }
 
 int Block::declare_time() {
@@ -99,12 +105,12 @@ int Block::declare_unit(std::vector<int> writes) {
   };
   for (int w : writes) {
     BlockVariable& v = variables_[static_cast<size_t>(w)];
-    if (v.kind == BlockVarKind::Output) {
+    if (v.kind == BlockVarKind::Output || v.kind == BlockVarKind::Auxiliary) {
       if (static_cast<size_t>(w) < on_all_inputs_.size() && on_all_inputs_[static_cast<size_t>(w)])
         v.depends_on = all;
       for (int in : v.depends_on) read(in);
     } else {
-      // A derivative or an auxiliary may need any input.
+      // A derivative may need any input.
       for (int in : all) read(in);
     }
   }
@@ -152,7 +158,7 @@ std::vector<std::string> declaration_problems(const Block& block) {
     for (int d : v.depends_on)
       if (d < 0 || static_cast<size_t>(d) >= vars.size() ||
           vars[static_cast<size_t>(d)].kind != BlockVarKind::Input)
-        out.push_back("output '" + v.name + "' depends on something that is no input");
+        out.push_back("'" + v.name + "' depends on something that is no input");
   }
   return out;
 }

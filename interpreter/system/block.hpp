@@ -21,8 +21,8 @@ namespace clyde::interp {
 // One piece of evaluation: it reads some variables and writes others
 // (indices into Block::variables()). An output is written by exactly one
 // unit. The reads are derived from the declarations: the inputs the unit's
-// outputs depend on, or every input for a unit that writes derivatives or
-// auxiliaries.
+// outputs and auxiliaries depend on, or every input for a unit that writes
+// derivatives.
 struct BlockUnit {
   std::vector<int> reads;
   std::vector<int> writes;
@@ -78,6 +78,7 @@ class Block {
 
  private:
   int add(BlockVariable v);
+  void note_all_inputs(int v, bool all);
   std::vector<int> inputs() const;
 
   std::vector<BlockVariable> variables_;

@@ -62,6 +62,10 @@ struct AuxiliaryDecl {
   std::string name = {};
   std::string unit = {};
   std::string doc = {};
+  // The inputs it depends on directly, as for an output: M(q) of an arm
+  // depends on none, so a controller may compute torques from it without
+  // an algebraic loop. Left unsaid, every input.
+  DependsOn depends_on = {};
 };
 
 }  // namespace clyde::interp
