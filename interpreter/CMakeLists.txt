@@ -26,7 +26,8 @@ clyde_room(clyde_compile ${I}/compile
            SOURCES compile/tape.cpp compile/compiler.cpp compile/sorter.cpp compile/model.cpp
                    compile/model_builder.cpp compile/slots.cpp compile/statements.cpp
                    compile/wiring.cpp compile/inputs.cpp compile/schedule.cpp
-                   compile/rhs_marking.cpp compile/tapes.cpp compile/model_io.cpp
+                   compile/rhs_marking.cpp compile/tapes.cpp compile/whens.cpp
+                   compile/model_io.cpp
            PUBLIC clyde_check clyde_ops clyde_system PRIVATE clyde_text)
 
 # ODE solvers behind one interface: SUNDIALS (CVODE, ARKODE), fixed-step RK.

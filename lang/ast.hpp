@@ -104,6 +104,22 @@ struct ValueDef {
   uint32_t offset = 0;
 };
 
+// WHEN condition THEN state = value, state = value ...: when the condition
+// becomes true (the solver locates the instant), the states take the new
+// values, all computed from the values just before.
+struct Reset {
+  Ref target;
+  Expr value;
+  uint32_t offset = 0;  // of the target
+};
+
+struct When {
+  Expr condition;
+  std::vector<Reset> resets;
+  Section section = Section::Dynamic;
+  uint32_t offset = 0;  // of the WHEN keyword
+};
+
 // The INITIAL and SORT keywords, kept for diagnostics (a SORT without an
 // INITIAL, two INITIALs).
 struct SectionMark {
@@ -120,6 +136,7 @@ struct System {
   std::vector<Assignment> assignments;
   std::vector<ValueDef> values;
   std::vector<SectionMark> sections;
+  std::vector<When> whens;
 };
 
 struct SystemFile {

@@ -15,10 +15,10 @@ namespace clyde::detail {
 
 namespace {
 
-constexpr std::array<std::string_view, 20> kKeywords = {
+constexpr std::array<std::string_view, 21> kKeywords = {
     "continuous", "discrete", "connecting", "system", "input", "output", "state",
     "der",        "new",      "time",       "tsamp",  "initial", "sort", "end",
-    "if",         "then",     "else",       "and",    "or",    "not"};
+    "when",       "if",       "then",       "else",   "and",   "or",    "not"};
 
 bool equal_lower(std::string_view text, std::string_view lower_word) {
   if (text.size() != lower_word.size()) return false;
@@ -308,6 +308,9 @@ SyntaxError describe_failure(std::string_view which, It where, const FailureCont
     if (which == "'THEN'") return error(concat("expected 'THEN' after the condition of 'IF'", at));
     return error(concat("expected 'ELSE' to complete 'IF'", at, " (every IF needs an ELSE)"));
   }
+
+  if (which == "'THEN' of WHEN")
+    return error("expected 'THEN' after the condition of 'WHEN' (WHEN condition THEN state = value)");
 
   if (which == "a value") {
     // "m3:" / "k[pi] :" as the user would write it: the target and its colon.

@@ -60,6 +60,12 @@ struct close_bracket_id;
 struct def_op_id;
 struct expression_id;  // the expression records its own place
 struct end_of_statement_id;
+struct when_id : annotate_position {};
+struct condition_id;
+struct when_then_id;
+struct resets_id;
+struct reset_id : annotate_position {};
+struct reset_op_id;
 
 x3::rule<header_id, raw::Header> const header = "a system header";
 x3::rule<header_after_kind_id, raw::Name> const header_after_kind = "a system header";
@@ -83,6 +89,12 @@ x3::rule<close_bracket_id> const close_bracket = "']'";
 x3::rule<def_op_id, char> const def_op = "'=' or ':'";
 x3::rule<expression_id, raw::Operand> const expression = "an expression";
 x3::rule<end_of_statement_id> const end_of_statement = "end of statement";
+x3::rule<when_id, raw::When> const when_statement = "a WHEN statement";
+x3::rule<condition_id, raw::Operand> const condition = "a condition";
+x3::rule<when_then_id> const when_then = "'THEN' of WHEN";
+x3::rule<resets_id, std::vector<raw::Reset>> const resets = "a state to reset";
+x3::rule<reset_id, raw::Reset> const reset = "a state to reset";
+x3::rule<reset_op_id> const reset_op = "'='";
 
 auto const header_def = system_kind > system_kw > system_name > end_of_header;
 // The rest of a header whose first word is misspelt.
@@ -97,7 +109,7 @@ auto const end_line_def = kw("end") > end_of_end;
 auto const end_of_end_def = x3::eoi;
 
 auto const statement_line_def = statement > end_of_statement;
-auto const statement_def = declaration | section_mark | definition;
+auto const statement_def = declaration | section_mark | when_statement | definition;
 auto const declaration_def = decl_kind > names;
 auto const decl_kind_def = (kw("input") >> x3::attr(DeclKind::Input)) |
                            (kw("output") >> x3::attr(DeclKind::Output)) |
@@ -116,11 +128,20 @@ auto const close_bracket_def = x3::lit(']');
 auto const def_op_def = (x3::char_('=') >> !x3::lit('=')) | x3::char_(':');
 auto const expression_def = expression_parser{};
 auto const end_of_statement_def = x3::eoi;
+// WHEN h < 0 THEN v = -e*v, h = 0: the condition ends where THEN begins
+// (THEN continues no expression), each value where a ',' follows it.
+auto const when_statement_def = kw("when") > condition > when_then > resets;
+auto const condition_def = expression_parser{};
+auto const when_then_def = kw("then");
+auto const resets_def = reset >> *(x3::lit(',') > reset);
+auto const reset_def = target > reset_op > expression;
+auto const reset_op_def = x3::lit('=') >> !x3::lit('=');
 
 BOOST_SPIRIT_DEFINE(header, header_after_kind, system_kind, system_kw, system_name,
                     end_of_header, end_line, end_of_end, statement_line, statement, declaration,
                     decl_kind, names, name, section_mark, definition, target, subscript,
-                    close_bracket, def_op, expression, end_of_statement)
+                    close_bracket, def_op, expression, end_of_statement, when_statement,
+                    condition, when_then, resets, reset, reset_op)
 
 // ---- logical lines ---------------------------------------------------------
 
@@ -160,6 +181,7 @@ bool continues(const Token& t) {
 struct Scan {
   int depth = 0;
   bool open_end = false;  // the last token asks for more
+  bool reset_next = false;  // the last token is ',' or THEN: in a WHEN, a reset follows
 };
 
 void scan(It p, It end, Scan& s) {
@@ -168,13 +190,16 @@ void scan(It p, It end, Scan& s) {
     if (t.kind == Token::Punct && (*p == '(' || *p == '[')) ++s.depth;
     if (t.kind == Token::Punct && (*p == ')' || *p == ']') && s.depth > 0) --s.depth;
     s.open_end = continues(t);
+    s.reset_next = (t.kind == Token::Punct && t.text() == ",") ||
+                   (t.kind == Token::Ident && match_keyword(t.begin, t.end, "then"));
     p = t.end;
   }
 }
 
 // A line that can only begin a statement of its own (a declaration, END,
 // `name =`, `name:`) is never taken as the continuation of an unfinished one;
-// the unfinished one is then reported where it stops.
+// the unfinished one is then reported where it stops. The one exception is
+// the next reset of a WHEN whose line ends with ',' or THEN.
 bool starts_statement(It p, It end) {
   const Token t = token_at(p, end);
   if (t.kind != Token::Ident) return false;
@@ -200,6 +225,7 @@ std::vector<Line> logical_lines(It text, It end) {
       continue;
     }
     Line line{first, eol};
+    const bool when_line = match_keyword(first, eol, "when");
     Scan s;
     scan(first, eol, s);
     p = next_line(eol, end);
@@ -210,7 +236,9 @@ std::vector<Line> logical_lines(It text, It end) {
         q_eol = line_end(q, end);
         q_first = skip_space(q, q_eol, false);
       }
-      if (q_first == q_eol || starts_statement(q_first, q_eol)) break;
+      const bool next_reset = when_line && s.reset_next &&
+                              !is_keyword(token_at(q_first, q_eol).text());
+      if (q_first == q_eol || (starts_statement(q_first, q_eol) && !next_reset)) break;
       line.end = q_eol;
       scan(q_first, q_eol, s);
       p = next_line(q_eol, end);
@@ -551,6 +579,20 @@ class SystemFileParser {
       a.section = p.current_->initial ? ast::Section::Initial : ast::Section::Dynamic;
       a.offset = p.convert_.offset(d.begin);
       sys.assignments.push_back(std::move(a));
+    }
+    void operator()(const raw::When& w) const {
+      ast::When out;
+      out.offset = p.convert_.offset(w.begin);
+      out.condition = std::move(*p.convert_.expr(w.condition));
+      out.section = p.current_->initial ? ast::Section::Initial : ast::Section::Dynamic;
+      for (const raw::Reset& r : w.resets) {
+        ast::Reset reset;
+        reset.target = p.convert_.ref(r.target);
+        reset.value = std::move(*p.convert_.expr(r.value));
+        reset.offset = p.convert_.offset(r.target.begin);
+        out.resets.push_back(std::move(reset));
+      }
+      p.current_->system.whens.push_back(std::move(out));
     }
   };
 

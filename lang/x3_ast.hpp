@@ -98,7 +98,19 @@ struct Definition : Pos {
   Operand value;
 };
 
-using Statement = x3::variant<Declaration, SectionMark, Definition>;
+// `state = value` after WHEN ... THEN.
+struct Reset : Pos {
+  Ref target;
+  Operand value;
+};
+
+// WHEN condition THEN reset, reset ...
+struct When : Pos {
+  Operand condition;
+  std::vector<Reset> resets;
+};
+
+using Statement = x3::variant<Declaration, SectionMark, Definition, When>;
 
 // ---- command lines ----
 
@@ -125,6 +137,8 @@ BOOST_FUSION_ADAPT_STRUCT(clyde::raw::Conditional, condition, then_value, else_v
 BOOST_FUSION_ADAPT_STRUCT(clyde::raw::Header, kind, name)
 BOOST_FUSION_ADAPT_STRUCT(clyde::raw::Declaration, kind, names)
 BOOST_FUSION_ADAPT_STRUCT(clyde::raw::Definition, target, op, value)
+BOOST_FUSION_ADAPT_STRUCT(clyde::raw::Reset, target, value)
+BOOST_FUSION_ADAPT_STRUCT(clyde::raw::When, condition, resets)
 BOOST_FUSION_ADAPT_STRUCT(clyde::raw::CommandArg, target, value)
 BOOST_FUSION_ADAPT_STRUCT(clyde::raw::Command, verb, args)
 

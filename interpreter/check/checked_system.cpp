@@ -1,5 +1,7 @@
 #include "interpreter/check/checked_system.hpp"
 
+#include <algorithm>
+
 #include "interpreter/ops/builtins.hpp"
 #include "interpreter/ops/const_eval.hpp"
 #include "interpreter/text/suggest.hpp"
@@ -100,6 +102,7 @@ class Checker {
     assignments();
     completeness();
     references();
+    whens();
     calls();
     if (diags_.size() != errors_before) return nullptr;
     return out_;
@@ -438,7 +441,7 @@ class Checker {
     return out;
   }
 
-  void check_ref(const ast::Ref& r, const ast::Assignment& a) {
+  void check_ref(const ast::Ref& r, ast::Section section) {
     if (r.system) {
       if (!connecting())
         error(r.name.offset, "only a CONNECTING SYSTEM can name another system's variable '" +
@@ -465,7 +468,7 @@ class Checker {
       }
       return;
     }
-    if (a.section == ast::Section::Initial) {
+    if (section == ast::Section::Initial) {
       const Variable& v = sys().vars[i];
       const bool ok = v.kind == VarKind::Parameter || v.is_state() || v.kind == VarKind::Time ||
                       (v.computed() && v.definition &&
@@ -481,12 +484,115 @@ class Checker {
 
   void references() {
     for (const ast::Assignment& a : out_->ast->assignments)
-      for_each_ref(a.value, [&](const ast::Ref& r) { check_ref(r, a); });
+      for_each_ref(a.value, [&](const ast::Ref& r) { check_ref(r, a.section); });
+  }
+
+  // A WHEN's condition is a relation whose crossing the solver can locate
+  // (or relations joined by AND, OR, NOT); `==` and `<>` hold only at an
+  // instant and never become true in a way root finding sees. The first
+  // part that is not such a relation, or null.
+  static const ast::Expr* not_locatable(const ast::Expr& e) {
+    if (const auto* u = std::get_if<ast::Unary>(&e.node))
+      return u->op == ast::UnaryOp::Not ? not_locatable(*u->operand) : &e;
+    const auto* b = std::get_if<ast::Binary>(&e.node);
+    if (!b) return &e;
+    switch (b->op) {
+      case ast::BinaryOp::And:
+      case ast::BinaryOp::Or:
+        if (const ast::Expr* bad = not_locatable(*b->lhs)) return bad;
+        return not_locatable(*b->rhs);
+      case ast::BinaryOp::Lt:
+      case ast::BinaryOp::Le:
+      case ast::BinaryOp::Gt:
+      case ast::BinaryOp::Ge: return nullptr;
+      default: return &e;
+    }
+  }
+
+  void whens() {
+    for (const ast::When& w : out_->ast->whens) {
+      if (out_->kind != ast::SystemKind::Continuous) {
+        error(w.offset, "WHEN belongs to CONTINUOUS systems: it resets continuous states", 4);
+        continue;
+      }
+      if (w.section == ast::Section::Initial) {
+        error(w.offset, "WHEN cannot stand among the INITIAL statements (they run once, before the "
+                        "simulation); put it after SORT",
+              4);
+        continue;
+      }
+      const size_t errors_before = diags_.size();
+      for_each_ref(w.condition, [&](const ast::Ref& r) { check_ref(r, ast::Section::Dynamic); });
+      if (const ast::Expr* bad = not_locatable(w.condition)) {
+        const auto* b = std::get_if<ast::Binary>(&bad->node);
+        const bool equality =
+            b && (b->op == ast::BinaryOp::Eq || b->op == ast::BinaryOp::Ne);
+        auto& e = error(bad->offset,
+                        equality ? std::string("a WHEN condition cannot use '==' or '<>': an "
+                                               "equality holds only at an instant the solver "
+                                               "cannot stop on")
+                                 : std::string("a WHEN condition is a relation (<, <=, >, >=) "
+                                               "or relations joined by AND, OR and NOT"),
+                        bad->end - bad->offset);
+        diags_.note(e, nullptr, 0,
+                    equality ? "write the crossing as a relation: 'WHEN x >= 1 THEN ...' fires "
+                               "when x reaches 1"
+                             : "e.g. 'WHEN h < 0 AND v < 0 THEN v = -e*v'");
+      }
+      std::vector<int> reset;
+      for (const ast::Reset& r : w.resets) {
+        for_each_ref(r.value, [&](const ast::Ref& ref) { check_ref(ref, ast::Section::Dynamic); });
+        const ast::Name& n = r.target.name;
+        if (r.target.system) {
+          error(n.offset, "a WHEN resets states of its own system, not '" + n.text + "[" +
+                              r.target.system->text + "]'",
+                n.length());
+          continue;
+        }
+        const int i = sys().find(n.key);
+        if (i < 0) {
+          error(n.offset, "undefined name '" + n.text + "'" + did_you_mean(n.text, names()) +
+                              "; a WHEN resets the states of its system",
+                n.length());
+          continue;
+        }
+        const Variable& v = sys().vars[i];
+        if (v.kind != VarKind::State) {
+          std::string states;
+          for (int st : sys().states) states += (states.empty() ? "" : " ") + sys().vars[st].name;
+          const std::string what =
+              v.kind == VarKind::Derivative && v.paired >= 0
+                  ? "the derivative of '" + sys().vars[v.paired].name + "'"
+              : v.kind == VarKind::Input ? std::string("an input")
+              : v.kind == VarKind::Time  ? std::string("the time variable")
+                                         : "a " + std::string(kind_name(v.kind));
+          auto& e = error(n.offset, "'" + v.name + "' is " + what +
+                                        ", not a state; a WHEN resets states only",
+                          n.length());
+          diags_.note(e, nullptr, 0,
+                      states.empty() ? "this system has no states (declare them with STATE)"
+                                     : "the states of " + sys().name + ": " + states);
+          continue;
+        }
+        if (std::find(reset.begin(), reset.end(), i) != reset.end()) {
+          error(n.offset, "'" + v.name + "' is reset twice by this WHEN", n.length());
+          continue;
+        }
+        reset.push_back(i);
+      }
+      if (diags_.size() == errors_before) sys().whens.push_back(&w);
+    }
   }
 
   void calls() {
-    for (const ast::Assignment& a : out_->ast->assignments)
-      for_each_call(a.value, [&](const ast::Expr& e, const ast::Call& c) {
+    std::vector<const ast::Expr*> exprs;
+    for (const ast::Assignment& a : out_->ast->assignments) exprs.push_back(&a.value);
+    for (const ast::When& w : out_->ast->whens) {
+      exprs.push_back(&w.condition);
+      for (const ast::Reset& r : w.resets) exprs.push_back(&r.value);
+    }
+    for (const ast::Expr* x : exprs)
+      for_each_call(*x, [&](const ast::Expr& e, const ast::Call& c) {
         const Builtin* f = find_builtin(c.function.key);
         if (!f) {
           std::vector<std::string> known;

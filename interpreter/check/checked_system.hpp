@@ -52,6 +52,9 @@ struct CheckedSystem {
   std::vector<const ast::Assignment*> initial;
   std::vector<const ast::Assignment*> dynamic;
   std::vector<const ast::Assignment*> connections;
+  // WHEN statements, in source order; each reset's target is a STATE of
+  // this (continuous) system.
+  std::vector<const ast::When*> whens;
 
   int find(std::string_view key) const;
   std::string kind_text() const;  // "CONTINUOUS SYSTEM proc"

@@ -115,7 +115,8 @@ uint32_t Compiler::emit(Op op, uint32_t a, uint32_t b, uint32_t c) {
   temporary_[dst] = 1;
   uint32_t c_field = c;
   if (is_locked(final_op)) {
-    Mode m{final_op, a, b, n_roots_, op_info(final_op).roots, statement_};
+    Mode m{final_op, a, b, n_roots_, op_info(final_op).roots, statement_,
+           origin_offset_, origin_end_, when_};
     n_roots_ += m.n_roots;
     c_field = static_cast<uint32_t>(modes_.size());
     modes_.push_back(m);
@@ -151,12 +152,14 @@ uint32_t Compiler::value(const ast::Expr& e) {
           if (op == Op::Pow && slots_.variability(r) == Variability::Const &&
               slots_.initial(r) == 2.0)
             return emit(Op::Square, l);
+          set_origin(e);
           return emit(op, l, r);
         } else if constexpr (std::is_same_v<T, ast::Call>) {
           const Builtin* f = find_builtin(n.function.key);
           assert(f && "the checker rejects unknown functions");
           std::vector<uint32_t> args;
           for (const auto& a : n.args) args.push_back(value(*a));
+          set_origin(e);
           if (f->max_args == 1) return emit(f->op, args[0]);
           if (f->op == Op::Mod && lock_modes_ &&
               slots_.variability(args[1]) == Variability::Const && slots_.initial(args[1]) != 0 &&
@@ -310,9 +313,10 @@ void Compiler::call(uint32_t index, const std::vector<uint32_t>& writes) {
 }
 
 void Compiler::assign(uint32_t target, const ast::Expr& expr, const Resolve& resolve,
-                      uint32_t statement) {
+                      uint32_t statement, int when) {
   resolve_ = &resolve;
   statement_ = statement;
+  when_ = when;
   per_run_start_ = per_run_.size();
   current_start_ = current_.size();
   const uint32_t r = value(expr);

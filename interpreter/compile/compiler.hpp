@@ -49,9 +49,10 @@ class Compiler {
   // Starts compiling INITIAL statements: everything goes to the per-run tape.
   void begin_initial();
 
-  // target = expr. `statement` identifies the statement in reports.
+  // target = expr. `statement` identifies the statement in reports, or
+  // `when` the WHEN whose condition or reset this is.
   void assign(uint32_t target, const ast::Expr& expr, const Resolve& resolve,
-              uint32_t statement);
+              uint32_t statement, int when = -1);
 
   // A unit of a native block: `call` indexes the model's call table; the
   // written slots become dynamic.
@@ -66,6 +67,10 @@ class Compiler {
  private:
   using Key = std::tuple<Op, uint32_t, uint32_t, uint32_t>;
   uint32_t value(const ast::Expr& e);
+  void set_origin(const ast::Expr& e) {
+    origin_offset_ = e.offset;
+    origin_end_ = e.end;
+  }
   uint32_t chain(const ast::Expr& e);
   // Operands beyond the operation's count (ops/op_table.hpp) are ignored.
   uint32_t emit(Op op, uint32_t a, uint32_t b = 0, uint32_t c = 0);
@@ -74,6 +79,10 @@ class Compiler {
   SlotTable& slots_;
   const Resolve* resolve_ = nullptr;
   uint32_t statement_ = 0;
+  int when_ = -1;
+  // The source range of the expression whose operation emit() makes (for a
+  // locked mode's Mode::text_offset/text_end).
+  uint32_t origin_offset_ = 0, origin_end_ = 0;
   bool lock_modes_ = false;
   bool initial_phase_ = false;
 

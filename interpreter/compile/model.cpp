@@ -85,6 +85,49 @@ std::string Model::statement_place(int statement) const {
   return place(*systems_[s.system]->source, s.ast->offset);
 }
 
+namespace {
+
+// Source text on one line: continued lines and runs of blanks become one
+// blank.
+std::string flat_text(const Source& src, uint32_t begin, uint32_t end) {
+  const std::string expr = src.text().substr(begin, end - begin);
+  std::string flat;
+  bool blank = false;
+  for (char c : expr) {
+    const bool ws = c == '\n' || c == '\r' || c == ' ' || c == '\t';
+    if (ws) {
+      blank = true;
+      continue;
+    }
+    if (blank && !flat.empty()) flat += ' ';
+    blank = false;
+    flat += c;
+  }
+  return flat;
+}
+
+}  // namespace
+
+std::string Model::mode_description(int mode) const {
+  const Mode& m = modes_[mode];
+  const int system = m.when >= 0 ? whens_[m.when].system : statements_[m.where].system;
+  const Source& src = *systems_[system]->source;
+  const std::string text = m.text_end > m.text_offset
+                               ? flat_text(src, m.text_offset, m.text_end)
+                               : std::string(op_name(m.op));
+  if (m.when >= 0) return text + " in the WHEN at " + place(src, whens_[m.when].ast->offset);
+  const Statement& st = statements_[m.where];
+  return text + " in " + qualified_name(st.variable) + " (" +
+         statement_place(static_cast<int>(m.where)) + ")";
+}
+
+std::string Model::when_description(int when) const {
+  const WhenEvent& w = whens_[when];
+  const Source& src = *systems_[w.system]->source;
+  const ast::Expr& c = w.ast->condition;
+  return "WHEN " + flat_text(src, c.offset, c.end) + " (" + place(src, w.ast->offset) + ")";
+}
+
 std::string Model::sorted_listing() const {
   std::ostringstream out;
   auto text = [&](const Statement& s) {
@@ -96,23 +139,10 @@ std::string Model::sorted_listing() const {
             written += (written.empty() ? "" : " ") + variables_[v].name;
       return systems_[s.system]->name + ": " + written;
     }
-    const Source& src = *systems_[s.system]->source;
     const ast::Expr& e = s.ast->value;
-    std::string expr = src.text().substr(e.offset, e.end - e.offset);
     // Continued lines are shown on one line.
-    std::string flat;
-    bool blank = false;
-    for (char c : expr) {
-      const bool ws = c == '\n' || c == '\r' || c == ' ' || c == '\t';
-      if (ws) {
-        blank = true;
-        continue;
-      }
-      if (blank && !flat.empty()) flat += ' ';
-      blank = false;
-      flat += c;
-    }
-    return qualified_name(s.variable) + " = " + flat;
+    return qualified_name(s.variable) + " = " +
+           flat_text(*systems_[s.system]->source, e.offset, e.end);
   };
   for (size_t i = 0; i < statements_.size(); ++i)
     if (statements_[i].initial)

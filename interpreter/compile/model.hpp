@@ -74,6 +74,27 @@ struct EventSegment {
   Tape tape;
 };
 
+// A WHEN statement of some system: its condition's value is computed by the
+// right-hand-side tape (its relations are locked modes, so the solver
+// locates where they switch), and `tape` computes every reset's new value
+// into its own slot, so that the states can take them all at once.
+struct WhenReset {
+  int state = -1;      // index into the continuous state vector
+  int variable = -1;   // the ModelVariable reset
+  uint32_t value = 0;  // slot of the new value
+};
+
+struct WhenEvent {
+  int system = -1;
+  const ast::When* ast = nullptr;
+  uint32_t condition = 0;  // slot of the condition's value (rhs tape)
+  std::vector<WhenReset> resets;
+  // The condition depends (through any statements) on a state it resets,
+  // so the reset is meant to end it: a ball's bounce, not `WHEN t > 1`.
+  bool resets_its_condition = false;
+  Tape tape;
+};
+
 // The model seen from outside as one system x' = f(x, u), y = g(x, u): what
 // an analysis between chosen inputs and outputs (linearisation's A, B, C, D)
 // starts from. Indices into Model::variables().
@@ -138,6 +159,13 @@ class Model {
   const std::vector<EventSegment>& events() const { return events_; }
   const std::vector<Mode>& modes() const { return modes_; }
   int root_count() const { return n_roots_; }
+  const std::vector<WhenEvent>& whens() const { return whens_; }
+
+  // A mode as the source writes it, for event reports:
+  // "x < 1 in dx[sw] (sw.t:4)", "h < 0 in the WHEN at ball.t:9".
+  std::string mode_description(int mode) const;
+  // "WHEN h < 0 AND v < 0 (ball.t:9)".
+  std::string when_description(int when) const;
 
   // Statement indices in global evaluation order; whether one is part of
   // the right-hand-side tape.
@@ -184,6 +212,7 @@ class Model {
   std::vector<EventSegment> events_;
   std::vector<Mode> modes_;
   int n_roots_ = 0;
+  std::vector<WhenEvent> whens_;
   std::vector<BlockInstance> blocks_;
   std::vector<BlockCall> calls_;  // the tapes' Op::Call targets
 };

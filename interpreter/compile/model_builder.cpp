@@ -17,6 +17,7 @@ std::shared_ptr<const Model> ModelBuilder::build() {
   if (diags_.size() != before) return nullptr;
   allocate_variables();
   collect_statements();
+  collect_whens();
   m_->index_variables();
   unconnected_inputs();
   resolve_reads();
@@ -25,8 +26,10 @@ std::shared_ptr<const Model> ModelBuilder::build() {
   if (!order) return nullptr;
   initial_order_ = std::move(order->initial);
   m_->order_ = std::move(order->dynamic);
-  m_->in_rhs_ = mark_rhs(*m_, reads_);
+  m_->in_rhs_ = mark_rhs(*m_, reads_, when_condition_reads());
   compile_tapes();
+  check_whens();
+  if (diags_.size() != before) return nullptr;
   describe_io();
   return m_;
 }

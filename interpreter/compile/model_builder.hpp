@@ -7,6 +7,7 @@
 //   schedule.cpp    the global order, or the algebraic loop that prevents one
 //   rhs_marking.cpp the statements the derivatives need
 //   tapes.cpp       the tapes
+//   whens.cpp       WHEN statements: their slots, reads, code and checks
 //   model_io.cpp    the model's states, free inputs and outputs (Model::io)
 // Internal to compile/: the rest of the interpreter sees only Model.
 #pragma once
@@ -53,6 +54,14 @@ class ModelBuilder {
 
   // tapes.cpp
   void compile_tapes();
+
+  // whens.cpp
+  void collect_whens();
+  std::vector<uint32_t> when_condition_reads();
+  // The conditions (into the right-hand-side tape being compiled), or each
+  // WHEN's tape of new values.
+  void compile_whens(Compiler& c, bool conditions);
+  void check_whens();
 
   // model_io.cpp
   void describe_io();

@@ -4,12 +4,14 @@
 
 namespace clyde::interp {
 
-std::vector<char> mark_rhs(const Model& m, const std::vector<std::vector<uint32_t>>& reads) {
+std::vector<char> mark_rhs(const Model& m, const std::vector<std::vector<uint32_t>>& reads,
+                           const std::vector<uint32_t>& condition_reads) {
   std::vector<char> in_rhs(m.statements().size(), 0);
   std::unordered_map<uint32_t, int> writer;
   for (int i : m.order())
     for (uint32_t w : m.statements()[i].writes) writer[w] = i;
   std::vector<uint32_t> work(m.derivative_slots().begin(), m.derivative_slots().end());
+  work.insert(work.end(), condition_reads.begin(), condition_reads.end());
   while (!work.empty()) {
     const uint32_t slot = work.back();
     work.pop_back();

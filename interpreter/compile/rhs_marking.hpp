@@ -11,8 +11,10 @@
 
 namespace clyde::interp {
 
-// Per statement of `m`, 1 when the derivatives need it. Uses m.order() and
-// m.derivative_slots(); reads[i]: the slots statement i reads.
-std::vector<char> mark_rhs(const Model& m, const std::vector<std::vector<uint32_t>>& reads);
+// Per statement of `m`, 1 when the derivatives or the WHEN conditions need
+// it. Uses m.order() and m.derivative_slots(); reads[i]: the slots statement
+// i reads; condition_reads: the slots the WHEN conditions read.
+std::vector<char> mark_rhs(const Model& m, const std::vector<std::vector<uint32_t>>& reads,
+                           const std::vector<uint32_t>& condition_reads = {});
 
 }  // namespace clyde::interp

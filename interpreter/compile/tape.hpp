@@ -26,6 +26,11 @@ struct Mode {
   int first_root;    // index of its first root function
   int n_roots;       // 2 for FloorM, otherwise 1
   uint32_t where;    // index into the model's statement table (for reports)
+  // The source text of the relation or call it came from, [text_offset,
+  // text_end) in its system's file, so that events read like the source
+  // ("x < 1"), and the WHEN whose condition it is in (then `where` is unused).
+  uint32_t text_offset = 0, text_end = 0;
+  int when = -1;
 };
 
 class Block;

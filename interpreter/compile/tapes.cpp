@@ -1,7 +1,7 @@
 // The tapes of a scheduled model: per run (parameters -> derived
-// constants), the right-hand side, the rest of the continuous statements,
-// and the event program; with the block calls they run and the modes the
-// right-hand side locks.
+// constants), the right-hand side (with the WHEN conditions), the rest of
+// the continuous statements, the event program and the WHENs' new values;
+// with the block calls they run and the modes the right-hand side locks.
 #include "interpreter/compile/model_builder.hpp"
 
 namespace clyde::interp {
@@ -33,6 +33,9 @@ void ModelBuilder::compile_tapes() {
   c.begin(true);
   for (int i : m_->order_)
     if (m_->in_rhs_[i]) assign(i);
+  // After every statement they may read: their relations become modes, so
+  // the solver locates where a condition becomes true.
+  compile_whens(c, true);
   m_->rhs_ = c.finish();
 
   c.begin(false);
@@ -48,9 +51,11 @@ void ModelBuilder::compile_tapes() {
     while (k < m_->order_.size() && m_->statements_[m_->order_[k]].discrete == d) assign(m_->order_[k++]);
     m_->events_.push_back({d, c.finish()});
   }
+  compile_whens(c, false);
   m_->per_run_ = c.take_per_run();
   for (Tape* t : {&m_->per_run_, &m_->rhs_, &m_->rest_}) t->calls = &m_->calls_;
   for (EventSegment& seg : m_->events_) seg.tape.calls = &m_->calls_;
+  for (WhenEvent& w : m_->whens_) w.tape.calls = &m_->calls_;
   m_->modes_ = c.modes();
   m_->n_roots_ = c.root_count();
   m_->initial_slots_ = slots_.initial_values();

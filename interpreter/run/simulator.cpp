@@ -68,6 +68,16 @@ class Run {
     st_.slots[m_.time_slot()] = t_;
     if (resume) start_error_ = start_run(m_, st_);
     if (start_error_.empty()) update_modes({});
+    note_conditions();
+  }
+
+  // What each WHEN condition is now. A condition true at the start does not
+  // fire: a WHEN fires when its condition becomes true.
+  void note_conditions() {
+    when_true_.assign(m_.whens().size(), 0);
+    if (!start_error_.empty()) return;
+    for (size_t w = 0; w < when_true_.size(); ++w)
+      when_true_[w] = st_.slots[m_.whens()[w].condition] != 0;
   }
 
   // Re-evaluates every mode at (t_, y_); `forced` holds the values decided
@@ -203,6 +213,18 @@ class Run {
     if (integrator_) integrator_->start(t_, y_.data());
   }
 
+  static bool is_relation(Op op) {
+    return op == Op::LtM || op == Op::LeM || op == Op::GtM || op == Op::GeM || op == Op::EqM ||
+           op == Op::NeM;
+  }
+
+  // "x < 1 in dx[sw] (sw.t:4) became false", "floor(t) in dx[s] (s.t:5) -> 2".
+  std::string switch_text(int mode, double value) const {
+    const std::string what = m_.mode_description(mode);
+    if (is_relation(m_.modes()[mode].op)) return what + (value != 0 ? " became true" : " became false");
+    return what + " -> " + number(value);
+  }
+
   void on_root() {
     const std::vector<int> dirs = integrator_->root_directions();
     std::vector<double> forced(m_.modes().size(), std::numeric_limits<double>::quiet_NaN());
@@ -212,16 +234,137 @@ class Run {
         const int dir = dirs[mode.first_root + k];
         if (dir == 0) continue;
         forced[i] = mode_after_crossing(mode, st_.modes[i], k, dir);
-        if (r_.events.size() < kMaxEventsKept) {
-          const Statement& st = m_.statements()[mode.where];
-          r_.events.push_back({t_, std::string(op_name(mode.op)) + " in " +
-                                       m_.qualified_name(st.variable) + " (" +
-                                       m_.statement_place(static_cast<int>(mode.where)) + ") -> " +
-                                       number(forced[i])});
-        }
+        if (crossed_here_.empty() || crossed_here_.back() != static_cast<int>(i))
+          crossed_here_.push_back(static_cast<int>(i));
+        // A crossing back to the side a reset already put the mode on
+        // (a ball's h, a hair below 0 after its bounce) switches nothing.
+        if (forced[i] != st_.modes[i] && r_.events.size() < kMaxEventsKept)
+          r_.events.push_back({t_, switch_text(static_cast<int>(i), forced[i])});
       }
     }
     update_modes(forced);
+  }
+
+  // After a reset every mode is decided again from the values, except those
+  // whose operands sit on their switching point (crossed at this instant, or
+  // with a root function at exactly zero): which side they are on is the
+  // side the motion after the reset goes to, probed a short step along it.
+  // (A ball's `h < 0` is false once it moves up again, though h is still 0.)
+  // Returns, per WHEN, whether its condition, false now, holds at the probe:
+  // becomes true again too soon after the reset for the solver to see it.
+  std::vector<char> settle_modes_after_reset() {
+    const size_t n = m_.modes().size();
+    std::vector<double> forced(n, std::numeric_limits<double>::quiet_NaN());
+    std::vector<char> at_probe(m_.whens().size(), 0);
+    if (!y_.empty()) {
+      std::vector<double> g(static_cast<size_t>(m_.root_count()));
+      problem_.roots(t_, y_.data(), g.data());
+      std::vector<int> on_switch = crossed_here_;
+      for (size_t i = 0; i < n; ++i) {
+        const Mode& mode = m_.modes()[i];
+        for (int k = 0; k < mode.n_roots; ++k)
+          if (g[mode.first_root + k] == 0) on_switch.push_back(static_cast<int>(i));
+      }
+      // A midpoint step: exact for a ball's parabola, so a bounce too small
+      // to rise above the floor within the step is seen as one.
+      std::vector<double> ydot(y_.size()), probe(y_.size());
+      const double h = kProbeStep * std::max(1.0, std::abs(t_));
+      problem_.rhs(t_, y_.data(), ydot.data());
+      for (size_t i = 0; i < y_.size(); ++i) probe[i] = y_[i] + h / 2 * ydot[i];
+      problem_.rhs(t_ + h / 2, probe.data(), ydot.data());
+      for (size_t i = 0; i < y_.size(); ++i) probe[i] = y_[i] + h * ydot[i];
+      const std::vector<double> kept = st_.modes;
+      problem_.load(t_, y_.data());
+      run_updating(m_.rhs(), st_.slots.data(), st_.modes.data(), nullptr);
+      const std::vector<double> now = st_.modes;
+      std::vector<char> holds(at_probe.size());
+      for (size_t w = 0; w < holds.size(); ++w)
+        holds[w] = st_.slots[m_.whens()[w].condition] != 0;
+      problem_.load(t_ + h, probe.data());
+      run_updating(m_.rhs(), st_.slots.data(), st_.modes.data(), nullptr);
+      for (int i : on_switch) forced[i] = st_.modes[i];
+      // A switch within the probe step is too close to the restart for the
+      // solver to locate: it is taken now.
+      for (size_t i = 0; i < n; ++i)
+        if (st_.modes[i] != now[i]) forced[i] = st_.modes[i];
+      for (size_t w = 0; w < at_probe.size(); ++w)
+        at_probe[w] = !holds[w] && st_.slots[m_.whens()[w].condition] != 0;
+      st_.modes = kept;
+    }
+    update_modes(forced);
+    return at_probe;
+  }
+
+  void zeno(int when, const std::string& how) {
+    Diagnostic note;
+    note.severity = Severity::Note;
+    note.message =
+        "the events come ever faster (a Zeno point, as when a bouncing ball comes to rest): "
+        "end the run before it, or let the condition stop holding (e.g. 'AND v < -0.01')";
+    fail("at t = " + number(t_) + " " + m_.when_description(when) + " " + how +
+             "; see 'disp events'",
+         {note});
+  }
+
+  // Fires every WHEN whose condition became true at t_, and those a reset
+  // makes true in turn. Stores the point before the first reset (and sets
+  // `reset_here`); false after a failure, with the results so far kept.
+  bool fire_whens(bool& reset_here) {
+    const std::vector<WhenEvent>& whens = m_.whens();
+    for (;;) {
+      std::vector<int> fired;
+      for (size_t w = 0; w < whens.size(); ++w) {
+        const bool now = st_.slots[whens[w].condition] != 0;
+        if (now && !when_true_[w]) fired.push_back(static_cast<int>(w));
+        when_true_[w] = now;
+      }
+      if (fired.empty()) return true;
+      if (!reset_here) record();
+      reset_here = true;
+      // Resets ever closer together (a ball coming to rest bounces
+      // infinitely often before a finite time) would never finish.
+      const double close = kCloseResets * std::max(1.0, std::abs(t_));
+      close_resets_ = have_reset_ && t_ - last_reset_time_ <= close ? close_resets_ + 1 : 0;
+      have_reset_ = true;
+      last_reset_time_ = t_;
+      if (close_resets_ >= kMaxCloseResets) {
+        zeno(fired.front(), "fired " + std::to_string(kMaxCloseResets) + " times less than " +
+                                number(close) + " apart");
+        return false;
+      }
+      // The new values, all from the values at the event.
+      problem_.load(t_, y_.data());
+      run(m_.rhs(), st_.slots.data(), st_.modes.data());
+      run(m_.rest(), st_.slots.data(), st_.modes.data());
+      std::vector<std::pair<int, double>> updates;
+      for (int w : fired) {
+        run(whens[w].tape, st_.slots.data(), st_.modes.data());
+        std::string what = m_.when_description(w) + " reset";
+        for (size_t k = 0; k < whens[w].resets.size(); ++k) {
+          const WhenReset& r = whens[w].resets[k];
+          const double v = st_.slots[r.value];
+          const std::string name = m_.display_name(r.variable);
+          if (!std::isfinite(v)) {
+            fail("at t = " + number(t_) + " " + m_.when_description(w) + " gave " + name +
+                     " the value " + number(v),
+                 {});
+            return false;
+          }
+          what += (k ? ", " : " ") + name + " from " + number(y_[r.state]) + " to " + number(v);
+          updates.emplace_back(r.state, v);
+        }
+        if (r_.events.size() < kMaxEventsKept) r_.events.push_back({t_, what});
+      }
+      for (const auto& [i, v] : updates) y_[i] = v;
+      const std::vector<char> soon = settle_modes_after_reset();
+      for (int w : fired)
+        if (soon[w] && whens[w].resets_its_condition) {
+          // The solver cannot see a crossing that close to its restart.
+          zeno(w, "would fire again less than " +
+                      number(kProbeStep * std::max(1.0, std::abs(t_))) + " after its reset");
+          return false;
+        }
+    }
   }
 
   void simulate() {
@@ -232,9 +375,12 @@ class Run {
       return;
     }
     const bool fresh = !(req_.resume && st_.valid);
-    if (fresh && !m_.discrete().empty() && any_due() && !sample()) {
-      record();
-      return;
+    if (fresh && !m_.discrete().empty() && any_due()) {
+      if (!sample()) {
+        record();
+        return;
+      }
+      note_conditions();
     }
     if (!check_start()) {
       record();
@@ -278,21 +424,32 @@ class Run {
       if (status == StepStatus::Stopped) t_ = tstop;
       if (progress_) progress_(t_);
       bool changed = false;
+      bool reset_here = false;  // a WHEN fired at t_
+      crossed_here_.clear();
       if (status == StepStatus::Root) {
         // A model that switches again and again without time advancing
         // (chattering) would never finish.
         same_time_roots_ = t_ == last_root_time_ ? same_time_roots_ + 1 : 0;
         last_root_time_ = t_;
         if (same_time_roots_ > kMaxRootsAtOneTime) {
+          std::string which;
+          for (size_t i = 0; i < m_.modes().size(); ++i)
+            for (int k = 0; k < m_.modes()[i].n_roots; ++k)
+              if (integrator_->root_directions()[m_.modes()[i].first_root + k] != 0) {
+                which += (which.empty() ? "" : ", ") + m_.mode_description(static_cast<int>(i));
+                break;
+              }
           fail("at t = " + number(t_) + " the model switched " +
                    std::to_string(kMaxRootsAtOneTime) +
-                   " times without time advancing (chattering); see 'disp events'",
+                   " times without time advancing (chattering" +
+                   (which.empty() ? std::string() : ": " + which) + "); see 'disp events'",
                {});
           record();
           return;
         }
         on_root();
         changed = true;
+        if (!fire_whens(reset_here)) return;
       }
       if (t_ == tsample) {
         if (!sample()) {
@@ -300,8 +457,12 @@ class Run {
           return;
         }
         changed = true;
+        if (!fire_whens(reset_here)) return;
       }
-      if (t_ == tout) {
+      if (reset_here) {
+        record();  // the point after the resets, at the same time as the one before
+        if (t_ == tout) ++k;
+      } else if (t_ == tout) {
         record();
         ++k;
       }
@@ -368,6 +529,18 @@ class Run {
 
   static constexpr size_t kMaxEventsKept = 10000;
   static constexpr int kMaxRootsAtOneTime = 100;
+  // WHEN resets closer together than kCloseResets * max(1, |t|), this many
+  // in a row, are a Zeno point.
+  static constexpr double kCloseResets = 1e-12;
+  static constexpr int kMaxCloseResets = 100;
+  // How far along the motion settle_modes_after_reset() looks, relative to
+  // max(1, |t|): far beyond the root finder's precision, far below a step.
+  static constexpr double kProbeStep = 1e-8;
+  std::vector<char> when_true_;     // per WHEN: its condition at the last look
+  std::vector<int> crossed_here_;   // modes whose switch the solver located at t_
+  int close_resets_ = 0;
+  bool have_reset_ = false;
+  double last_reset_time_ = 0;
   int same_time_roots_ = 0;
   double last_root_time_ = std::numeric_limits<double>::quiet_NaN();
 

@@ -91,7 +91,7 @@ END
     EXPECT_NEAR(results().events[0].time, 1.0, 1e-9) << method;
   }
   ASSERT_TRUE(run("disp events"));
-  EXPECT_NE(out().find("t = 1  lt.m in dx[sw] (sw.t:4) -> 0"), std::string::npos) << out();
+  EXPECT_NE(out().find("t = 1  x < 1 in dx[sw] (sw.t:4) became false"), std::string::npos) << out();
 }
 
 TEST_F(Simulation, AbsSignMinMaxSwitchAtTheirKinks) {
