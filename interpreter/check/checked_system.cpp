@@ -551,7 +551,9 @@ class Checker {
         }
         const int i = sys().find(n.key);
         if (i < 0) {
-          error(n.offset, "undefined name '" + n.text + "'" + did_you_mean(n.text, names()) +
+          std::vector<std::string> states;
+          for (int st : sys().states) states.push_back(sys().vars[st].name);
+          error(n.offset, "undefined name '" + n.text + "'" + did_you_mean(n.text, states) +
                               "; a WHEN resets the states of its system",
                 n.length());
           continue;

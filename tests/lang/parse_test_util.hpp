@@ -117,6 +117,15 @@ inline std::string dump(const ast::SystemFile& f) {
                a.target.system ? cat("[", a.target.system->text, "]") : std::string(),
                a.section == ast::Section::Initial ? " =i " : " = ", tree(a.value), "\n");
     for (const auto& v : sys.values) s += cat("  ", v.name.text, ": ", tree(v.value), "\n");
+    for (const auto& w : sys.whens) {
+      s += cat("  when ", tree(w.condition), w.section == ast::Section::Initial ? " theni" : " then");
+      for (size_t i = 0; i < w.resets.size(); ++i)
+        s += cat(i ? ", " : " ", w.resets[i].target.name.text,
+                 w.resets[i].target.system ? cat("[", w.resets[i].target.system->text, "]")
+                                           : std::string(),
+                 " = ", tree(w.resets[i].value));
+      s += "\n";
+    }
   }
   return s;
 }
