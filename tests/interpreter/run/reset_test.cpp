@@ -132,6 +132,17 @@ TEST_F(Reset, AZenoPointStopsTheRunAndKeepsTheResults) {
   EXPECT_NE(err().find("the results up to there are kept"), std::string::npos) << err();
 }
 
+TEST_F(Reset, ContinuingGoesOnBouncing) {
+  write("ball.t", kBall);
+  ASSERT_TRUE(run("syst ball\nerror 1e-10\nsimu 0 2 0.5")) << err();
+  const double h = final_value("h"), v = final_value("v");
+  // Stopped at 1 s, between bounces 1 and 2, on its way down again.
+  ASSERT_TRUE(run("simu 0 1 0.5\nsimu cont 2")) << err();
+  EXPECT_EQ(reset_times().size(), 2u);  // bounces 2 and 3
+  EXPECT_NEAR(final_value("h"), h, 1e-8);
+  EXPECT_NEAR(final_value("v"), v, 1e-8);
+}
+
 TEST_F(Reset, AllNewValuesComeFromTheValuesBeforeTheEvent) {
   write("swap.t", R"(CONTINUOUS SYSTEM swap
 STATE x y
