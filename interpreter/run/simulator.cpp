@@ -388,11 +388,14 @@ class Run {
       bool reset_here = false;  // a WHEN fired at t_
       crossed_here_.clear();
       if (status == StepStatus::Root) {
-        // A model that switches again and again without time advancing
-        // (chattering) would never finish.
-        same_time_roots_ = t_ == last_root_time_ ? same_time_roots_ + 1 : 0;
+        // A model that switches again and again while time hardly advances
+        // (chattering: a relay sliding along its switch) would never finish.
+        // (Resets that come ever faster are a Zeno point, which fire_whens reports.)
+        const double near = kCloseRoots * std::max(1.0, std::fabs(t_));
+        const bool close = t_ - last_root_time_ <= near && !(have_reset_ && t_ - last_reset_time_ <= near);
+        close_roots_ = close ? close_roots_ + 1 : 0;
         last_root_time_ = t_;
-        if (same_time_roots_ > kMaxRootsAtOneTime) {
+        if (close_roots_ > kMaxCloseRoots) {
           std::string which;
           for (size_t i = 0; i < m_.modes().size(); ++i)
             for (int k = 0; k < m_.modes()[i].n_roots; ++k)
@@ -400,10 +403,12 @@ class Run {
                 which += (which.empty() ? "" : ", ") + m_.mode_description(static_cast<int>(i));
                 break;
               }
-          fail("at t = " + number(t_) + " the model switched " +
-                   std::to_string(kMaxRootsAtOneTime) +
-                   " times without time advancing (chattering" +
-                   (which.empty() ? std::string() : ": " + which) + "); see 'disp events'",
+          fail("at t = " + number(t_) + " the model switched " + std::to_string(kMaxCloseRoots) +
+                   " times, each within " + number(kCloseRoots * std::max(1.0, std::fabs(t_))) +
+                   " s of the last (chattering" +
+                   (which.empty() ? std::string() : ": " + which) +
+                   "): it slides along a switch, which no solver can follow; smooth the switch "
+                   "or give the sliding motion an equation of its own; see 'disp events'",
                {});
           record();
           return;
@@ -489,7 +494,10 @@ class Run {
   }
 
   static constexpr size_t kMaxEventsKept = 10000;
-  static constexpr int kMaxRootsAtOneTime = 100;
+  // Switches closer together than kCloseRoots * max(1, |t|), this many in a
+  // row, are chattering (far below any step a solver would take on purpose).
+  static constexpr double kCloseRoots = 1e-12;
+  static constexpr int kMaxCloseRoots = 100;
   // WHEN resets closer together than kCloseResets * max(1, |t|), this many
   // in a row, are a Zeno point.
   static constexpr double kCloseResets = 1e-12;
@@ -502,7 +510,7 @@ class Run {
   int close_resets_ = 0;
   bool have_reset_ = false;
   double last_reset_time_ = 0;
-  int same_time_roots_ = 0;
+  int close_roots_ = 0;
   double last_root_time_ = std::numeric_limits<double>::quiet_NaN();
 
   const Model& m_;

@@ -61,7 +61,8 @@ void CommandRunner::disp() {
     for (const StoredRun& run : s_.runs()) {
       const Results& r = *run.results;
       s_.out() << "run " << run.number << ": " << join(r.systems, " ") << ", "
-               << format_number(r.t_start) << " to " << format_number(r.t_reached) << ", "
+               << format_number(r.t_start, kShownDigits) << " to "
+               << format_number(r.t_reached, kShownDigits) << ", "
                << method_description(r.settings)
                << (r.failure ? (r.interrupted ? ", interrupted" : ", failed") : "");
       if (!r.changed.empty()) s_.out() << "; " << join(r.changed, ", ");

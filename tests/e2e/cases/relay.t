@@ -1,0 +1,6 @@
+CONTINUOUS SYSTEM relay
+STATE x
+DER dx
+dx = IF x < 0 THEN 1 ELSE -1
+x: 0.5
+END
