@@ -86,10 +86,21 @@ if(CLYDE_BENCH)
   set_tests_properties(bench.model_size PROPERTIES LABELS bench)
 endif()
 
+# The fuzz harnesses (fuzz/*_harness.cpp) run in two ways: under libFuzzer
+# (clang, CLYDE_FUZZ; tests/fuzz/run), and in every build as fuzz_tests,
+# which replays each input the fuzzers once failed on (fuzz/regressions).
+add_library(clyde_fuzz_harness STATIC fuzz/parse_harness.cpp fuzz/session_harness.cpp)
+target_link_libraries(clyde_fuzz_harness PUBLIC clyde_session clyde_blocks clyde_test_tree)
+add_executable(fuzz_tests fuzz/replay_test.cpp)
+target_link_libraries(fuzz_tests PRIVATE clyde_fuzz_harness GTest::gtest GTest::gtest_main)
+target_compile_definitions(fuzz_tests PRIVATE CLYDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(fuzz_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS fuzz)
 if(CLYDE_FUZZ)
-  add_executable(parse_fuzz fuzz/parse_fuzz.cpp)
-  target_link_libraries(parse_fuzz PRIVATE clyde_compile)
-  target_link_options(parse_fuzz PRIVATE -fsanitize=fuzzer)
+  foreach(target IN ITEMS parse_fuzz session_fuzz)
+    add_executable(${target} fuzz/${target}.cpp)
+    target_link_libraries(${target} PRIVATE clyde_fuzz_harness)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+  endforeach()
 endif()
 
 clyde_test_folder(blocks blocks clyde_blocks clyde_test_support)

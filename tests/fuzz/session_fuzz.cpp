@@ -1,0 +1,13 @@
+// libFuzzer target over whole sessions (session_harness.hpp): each input is
+// a sequence of command lines run against small fixed systems.
+#include "tests/fuzz/session_harness.hpp"
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  clyde::fuzz::prepare_session_fixture();
+  return 0;
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  clyde::fuzz::run_session_input(data, size);
+  return 0;
+}
