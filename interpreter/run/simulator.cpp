@@ -67,6 +67,10 @@ class Run {
     for (size_t i = 0; i < y_.size(); ++i) y_[i] = st_.slots[m_.state_slots()[i]];
     st_.slots[m_.time_slot()] = t_;
     if (resume) start_error_ = start_run(m_, st_);
+    // The store points are counted from span / dt_, which must be a number.
+    if (start_error_.empty() && !std::isfinite((t_end_ - t_) / dt_))
+      start_error_ = "the interval from " + number(t_) + " to " + number(t_end_) +
+                     " is too long: its length is beyond the largest number";
     if (start_error_.empty()) update_modes({});
   }
 

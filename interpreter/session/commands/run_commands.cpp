@@ -65,6 +65,11 @@ void CommandRunner::simu() {
   if (!cmd_.args.empty() && !integrable(req.t0, req.t1))  // T1 is argument 1 of both forms
     fail_arg(1, "the interval from " + format_number(req.t0) + " to " + format_number(req.t1) +
                     " is too short to integrate");
+  // Finite ends may still be too far apart for their difference to be a
+  // number (-1e308 to 1e308); the run's store points are counted from it.
+  if (!cmd_.args.empty() && !std::isfinite(req.t1 - req.t0))
+    fail_arg(1, "the interval from " + format_number(req.t0) + " to " + format_number(req.t1) +
+                    " is too long: its length is beyond the largest number");
   if (req.dt > 0 && (req.t1 - req.t0) / req.dt > 5e7)
     fail(cmd_.offset, "more than 50 million store points; choose a larger store interval",
          cmd_.verb.length());

@@ -79,6 +79,8 @@ TEST_F(SessionCommands, TypedValuesAreCheckedWhereTheyAreTyped) {
       {"simu 0 1 -0.1", "the store interval must be positive"},
       {"simu 0 1e-320", "cmd:1:8: error: the interval from 0 to 1e-320 is too short to integrate"},
       {"simu 1e300 1e300*(1+1e-15)", "is too short to integrate"},
+      {"simu -1e308 1e308", "cmd:1:13: error: the interval from -1e+308 to 1e+308 is too long: its "
+                            "length is beyond the largest number"},
       {"error 1e-30", "cmd:1:7: error: a relative tolerance below 1e-15 cannot be met in double "
                       "precision (given 1e-30)"},
       {"error 1e-6 0", "cmd:1:12: error: the tolerance must be positive, not 0"},
