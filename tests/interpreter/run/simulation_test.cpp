@@ -333,5 +333,20 @@ END
   EXPECT_NE(e.find("steps without reaching t = 0.5 (ARK_TOO_MUCH_WORK)\n"), std::string::npos) << e;
 }
 
+// Ends whose difference overflows (found by session_fuzz: the store-point
+// count was NaN cast to an integer) are refused before any step.
+TEST_F(Simulation, AnIntervalWhoseLengthOverflowsIsRefused) {
+  write("decay.t", kDecay);
+  ASSERT_TRUE(run("syst decay")) << err();
+  interp::RunRequest req;
+  req.t0 = -1e308;
+  req.t1 = 1e308;
+  const auto r = session().simulate(req, {});
+  ASSERT_TRUE(r->failure);
+  EXPECT_EQ(r->failure->message,
+            "the interval from -1e+308 to 1e+308 is too long: its length is beyond the largest number");
+  EXPECT_EQ(session().results(), nullptr);  // refused before its first step: not kept
+}
+
 }  // namespace
 }  // namespace clyde::test
