@@ -8,6 +8,7 @@
 
 #include "interpreter/ops/const_eval.hpp"
 #include "interpreter/session/session.hpp"
+#include "interpreter/text/number_format.hpp"
 
 namespace clyde::interp {
 
@@ -131,7 +132,15 @@ class Session::BodyRun {
     Loop& loop = loops_.back();
     if (next.var && next.var->key != loop.var)
       fail_at(c, next.var->offset, "NEXT " + next.var->text + " closes FOR " + loop.var, next.var->length());
-    const double v = *s_.macro_variable(loop.var) + loop.step;
+    const double was = *s_.macro_variable(loop.var);
+    const double v = was + loop.step;
+    // A step below the variable's resolution (1 to 1e308 step 1e-308, or
+    // step 1 past 2^53) leaves it where it is: the loop would never end.
+    if (v == was)
+      fail_at(c, c.command().offset,
+              "the STEP " + format_number(loop.step) + " no longer changes " + loop.var + " (at " +
+                  format_number(was) + "): the loop would never end",
+              c.command().verb.length());
     s_.set_macro_variable(loop.var, v);
     if ((loop.step > 0 && v <= loop.last + 1e-6 * loop.step) ||
         (loop.step < 0 && v >= loop.last + 1e-6 * loop.step))

@@ -50,9 +50,13 @@ TEST_P(ParseRegression, Survives) {
   clyde::fuzz::run_parse_input(reinterpret_cast<const uint8_t*>(b.data()), b.size());
 }
 
-TEST_P(SessionRegression, Survives) {
+// A regression also ends on its own: none of them asks for long work, so
+// needing the watchdog means a command hangs again (as `for` once did on a
+// step too small to change its variable).
+TEST_P(SessionRegression, SurvivesAndEndsOnItsOwn) {
   const std::string b = bytes(GetParam());
-  clyde::fuzz::run_session_input(reinterpret_cast<const uint8_t*>(b.data()), b.size());
+  EXPECT_TRUE(clyde::fuzz::run_session_input(reinterpret_cast<const uint8_t*>(b.data()), b.size()))
+      << "interrupted after its CPU budget";
 }
 
 INSTANTIATE_TEST_SUITE_P(Fuzz, ParseRegression, testing::ValuesIn(inputs("parse")), test_name);
@@ -65,7 +69,7 @@ TEST(SessionHarness, WritesOnlyInItsScratchDirectory) {
   const fs::path outside = dir.parent_path() / (dir.filename().string() + "-outside.csv");
   const std::string input = "syst decay\nsimu 0 1\nexport ../" + outside.filename().string() +
                             "\nexport inside.csv\n";
-  clyde::fuzz::run_session_input(reinterpret_cast<const uint8_t*>(input.data()), input.size());
+  EXPECT_TRUE(clyde::fuzz::run_session_input(reinterpret_cast<const uint8_t*>(input.data()), input.size()));
   EXPECT_FALSE(fs::exists(outside));
   EXPECT_TRUE(fs::exists(dir / "inside.csv"));
 }
@@ -76,7 +80,7 @@ TEST(SessionHarness, InterruptsAnEndlessMacro) {
   const fs::path& dir = clyde::fuzz::prepare_session_fixture();
   const std::string input =
       "syst decay\nsimu 0 1\nMACRO spin\nlabel top\ngoto top\nEND\nspin\nexport after.csv\n";
-  clyde::fuzz::run_session_input(reinterpret_cast<const uint8_t*>(input.data()), input.size());
+  EXPECT_FALSE(clyde::fuzz::run_session_input(reinterpret_cast<const uint8_t*>(input.data()), input.size()));
   EXPECT_FALSE(fs::exists(dir / "after.csv"));
 }
 

@@ -8,6 +8,6 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  clyde::fuzz::run_session_input(data, size);
+  (void)clyde::fuzz::run_session_input(data, size);  // a long input is no failure
   return 0;
 }

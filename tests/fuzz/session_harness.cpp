@@ -220,7 +220,6 @@ const fs::path& prepare_session_fixture() {
     std::error_code ec;
     fs::remove_all(fixture().dir, ec);
   });
-  fs::current_path(f.dir);
   setenv("CLYDE_PATH", f.dir.c_str(), 1);
   setenv("CLYDE_PLOT", "none", 1);
   setenv("PATH", "", 1);  // no gnuplot to start
@@ -228,10 +227,15 @@ const fs::path& prepare_session_fixture() {
   return f.dir;
 }
 
-void run_session_input(const uint8_t* data, size_t size) {
+bool run_session_input(const uint8_t* data, size_t size) {
   Fixture& f = fixture();
   prepare_session_fixture();
   write_fixed_files(f.dir);
+  // Inside the scratch directory only while the input runs: the fuzzer's
+  // own paths (corpus, inputs to replay, artifacts) stay relative to where
+  // it was started.
+  const fs::path caller_dir = fs::current_path();
+  fs::current_path(f.dir);
   // CLYDE_FUZZ_ECHO=1 shows each line and what the session said (to see
   // what a regression input does); otherwise the output goes nowhere.
   const bool echo = std::getenv("CLYDE_FUZZ_ECHO") != nullptr;
@@ -255,6 +259,8 @@ void run_session_input(const uint8_t* data, size_t size) {
     session.run_commands(std::make_shared<const Source>("<fuzz>", std::string(line), number), true);
   }
   f.watchdog->end();
+  fs::current_path(caller_dir);
+  return !f.watchdog->spent();
 }
 
 }  // namespace clyde::fuzz

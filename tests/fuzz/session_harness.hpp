@@ -12,17 +12,19 @@
 namespace clyde::fuzz {
 
 // Once per process: registers the native blocks, makes the scratch
-// directory and enters it, points CLYDE_PATH at it, turns plotting off
+// directory (removed at exit), points CLYDE_PATH at it, turns plotting off
 // (CLYDE_PLOT=none) and hides gnuplot (PATH empty) so that no process is
 // ever started, and starts the watchdog that interrupts a session which
 // has spent its CPU budget. Returns the scratch directory.
 const std::filesystem::path& prepare_session_fixture();
 
-// One input: the scratch directory is put back to its fixed files, then
-// each line runs through Session::run_commands as the REPL runs it, until
+// One input: the scratch directory is put back to its fixed files and
+// made the current directory (the caller's is restored after), then each
+// line runs through Session::run_commands as the REPL runs it, until
 // the session stops, the budget is spent, or the lines end. Lines naming a
 // path ('/') with a command that reads or writes files are skipped, so the
-// fuzzer cannot touch files outside the scratch directory.
-void run_session_input(const uint8_t* data, size_t size);
+// fuzzer cannot touch files outside the scratch directory. Returns whether
+// the input ended within its budget (false: the watchdog interrupted it).
+bool run_session_input(const uint8_t* data, size_t size);
 
 }  // namespace clyde::fuzz

@@ -269,6 +269,14 @@ TEST_F(SessionCommands, LoopsAndJumpsRunInMacros) {
   EXPECT_NE(err().find("cmd:1:1: error: NEXT works in macros and command files, after a FOR"),
             std::string::npos)
       << err();
+  // A step too small to change the variable would loop for ever (found by
+  // session_fuzz).
+  write("tiny.t", "MACRO tiny\nfor i = 1 to 2 step 1e-300\nnext i\nEND\n");
+  EXPECT_FALSE(run("tiny"));
+  EXPECT_NE(err().find("tiny.t:3:1: error: the STEP 1e-300 no longer changes i (at 1): the loop would "
+                       "never end"),
+            std::string::npos)
+      << err();
   write("nolabel.t", "MACRO nolabel\ngoto nowhere\nEND\n");
   EXPECT_FALSE(run("nolabel"));
   EXPECT_NE(err().find("no label 'nowhere' here"), std::string::npos) << err();
