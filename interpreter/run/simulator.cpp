@@ -193,6 +193,13 @@ class Run {
     if (y_.empty()) return true;
     std::vector<double> ydot(y_.size());
     if (problem_.rhs(t_, y_.data(), ydot.data()) == 0) return true;
+    // An interrupt (Ctrl-C) refuses the evaluation before it is made: there
+    // are no bad values to name (found by session_fuzz).
+    if (interrupt_ && interrupt_->load()) {
+      fail("interrupted at t = " + number(t_), {});
+      r_.interrupted = true;
+      return false;
+    }
     std::string which;
     const auto& sv = m_.state_variables();
     for (size_t i = 0; i < ydot.size(); ++i)

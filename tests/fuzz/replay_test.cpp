@@ -1,7 +1,7 @@
 // Every input the fuzzers once failed on, replayed in the ordinary builds
 // (Release, AddressSanitizer) through the same harnesses as the fuzz
 // targets: regressions/parse/* through the parser harness,
-// regressions/session/* through the session harness. Each file is its own
+// regressions/session/* and session-long/* through the session harness. Each file is its own
 // test case, named after it.
 #include <gtest/gtest.h>
 
@@ -59,8 +59,17 @@ TEST_P(SessionRegression, SurvivesAndEndsOnItsOwn) {
       << "interrupted after its CPU budget";
 }
 
+// Inputs that use up their budget, whose failure needed the watchdog's
+// interrupt (regressions/session-long): they must survive it.
+class LongSessionRegression : public testing::TestWithParam<fs::path> {};
+TEST_P(LongSessionRegression, SurvivesTheInterrupt) {
+  const std::string b = bytes(GetParam());
+  (void)clyde::fuzz::run_session_input(reinterpret_cast<const uint8_t*>(b.data()), b.size());
+}
+
 INSTANTIATE_TEST_SUITE_P(Fuzz, ParseRegression, testing::ValuesIn(inputs("parse")), test_name);
 INSTANTIATE_TEST_SUITE_P(Fuzz, SessionRegression, testing::ValuesIn(inputs("session")), test_name);
+INSTANTIATE_TEST_SUITE_P(Fuzz, LongSessionRegression, testing::ValuesIn(inputs("session-long")), test_name);
 
 // The harness must keep the fuzzer inside its scratch directory: a line
 // that names a path with a file command is not run.

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "interpreter/run/simulator.hpp"
 #include "tests/interpreter/support/session_fixture.hpp"
 
 namespace clyde::test {
@@ -346,6 +347,22 @@ TEST_F(Simulation, AnIntervalWhoseLengthOverflowsIsRefused) {
   EXPECT_EQ(r->failure->message,
             "the interval from -1e+308 to 1e+308 is too long: its length is beyond the largest number");
   EXPECT_EQ(session().results(), nullptr);  // refused before its first step: not kept
+}
+
+// An interrupt already set when a run starts refuses the first evaluation
+// of the derivatives; the run stops as interrupted (found by session_fuzz:
+// the start check took the refusal for non-finite values and read the
+// values of an evaluation never made).
+TEST_F(Simulation, AnInterruptAtTheStartStopsTheRunAsInterrupted) {
+  write("decay.t", kDecay);
+  ASSERT_TRUE(run("syst decay")) << err();
+  interp::Simulator sim(*session().model(), session().settings());
+  interp::RunState state;
+  const std::atomic<bool> interrupt{true};
+  const interp::Results r = sim.run(state, {}, {}, interp::RunRequest{}, {}, &interrupt);
+  EXPECT_TRUE(r.interrupted);
+  ASSERT_TRUE(r.failure);
+  EXPECT_EQ(r.failure->message, "interrupted at t = 0");
 }
 
 }  // namespace
