@@ -119,9 +119,13 @@ std::shared_ptr<const Results> Session::simulate(const RunRequest& request,
     std::atomic<bool>& flag;
     ~Done() { flag = false; }
   } done{simulating_};
-  Results r = sim.run(run_state_, parameters_, initial_values_, request, store, &interrupt_);
+  // On a copy: a refused run must leave the state of the last kept run, which
+  // `disp` shows and `simu cont` goes on from.
+  RunState state = run_state_;
+  Results r = sim.run(state, parameters_, initial_values_, request, store, &interrupt_);
   if (r.failure && !r.interrupted && r.rows() <= 1 && r.stats.steps == 0)
     return std::make_shared<const Results>(std::move(r));  // refused: not a run to keep
+  run_state_ = std::move(state);
   if (!request.resume) last_run_ = request;
   r.number = ++run_count_;
   for (const auto* set : {&parameters_, &initial_values_})

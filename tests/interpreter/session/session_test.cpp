@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "blocks/registry.hpp"
+#include "interpreter/text/number_format.hpp"
 #include "tests/interpreter/support/session_fixture.hpp"
 
 namespace clyde::test {
@@ -251,6 +252,22 @@ TEST_F(SessionCommands, ImportedDataIsInterpolatedAndHeld) {
   EXPECT_DOUBLE_EQ(r.at(12, u), 0.0);  // t = 3, held after the last row
   EXPECT_FALSE(run("syst bad.csv"));
   EXPECT_NE(err().find("bad.csv:1:5: error: a second column named 'u'"), std::string::npos) << err();
+}
+
+// A run refused before its first step is not kept, and leaves the state
+// the last kept run ended in: disp shows it, simu cont goes on from it
+// (found while fuzzing sessions: both used the refused run's start).
+TEST_F(SessionCommands, ARefusedRunLeavesTheLastRunsState) {
+  write("decay.t", kDecay);
+  ASSERT_TRUE(run("syst decay\nsimu 0 1")) << err();
+  const double x1 = final_value("x");
+  EXPECT_FALSE(run("init x: 1e308\nsimu 0 1"));
+  EXPECT_NE(err().find("no step was made; the last run stays the latest"), std::string::npos) << err();
+  ASSERT_TRUE(run("disp x")) << err();
+  EXPECT_EQ(out(), "x = " + interp::format_number(x1, 10) + "\n");  // as disp writes it
+  ASSERT_TRUE(run("simu cont 2")) << err();
+  EXPECT_EQ(results().time.front(), 1.0);
+  EXPECT_EQ(results().number, 2);
 }
 
 TEST_F(SessionCommands, LoopsAndJumpsRunInMacros) {
