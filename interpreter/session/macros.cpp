@@ -124,6 +124,16 @@ const Macro* Session::find_macro(const std::string& key, const CommandRef& call)
     std::string why;
     SourcePtr src = read_source_file(path->string(), why);
     if (src && !looks_like_system_file(*src)) {
+      // Running the file runs its commands: one that names itself would
+      // recurse until the stack overflows (found by session_fuzz).
+      if (frames_.size() >= kMaxMacroDepth) {
+        UserError e;
+        e.diagnostics.error(call.file->source, call.command().offset,
+                            "command files nested more than " + std::to_string(kMaxMacroDepth) +
+                                " deep (does '" + path->string() + "' run itself?)",
+                            call.command().verb.length());
+        throw e;
+      }
       if (!load_command_file(*path, false)) {
         UserError e;
         e.diagnostics.error(call.file->source, call.command().offset,

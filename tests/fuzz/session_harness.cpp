@@ -50,7 +50,8 @@ constexpr std::chrono::nanoseconds kCpuBudget = std::chrono::milliseconds(500);
 // The fixed files of the scratch directory: small systems of every kind the
 // commands can meet (continuous with a state and parameters, discrete with
 // TSAMP, connecting, with switching for events, an arm table for the native
-// arm), command files defining macros, and data for `import`.
+// arm), command files defining macros or running commands (one running
+// itself), data for `import` and a parameter file for `get`.
 struct FixedFile {
   const char* name;
   const char* text;
@@ -94,6 +95,8 @@ constexpr std::array kFixedFiles = {
               "MACRO halve tf: 8\nsyst decay\nlet t = tf\nlabel again\nlet t = t/2\nsimu 0 t\n"
               "if x < 0.1 goto again\nwrite 'x(' t ') =' x\nEND\n"
               "MACRO twice name: decay\nsyst $name\nsimu 0 1\nsimu cont 2\ndisp runs\nEND\n"},
+    FixedFile{"script.t", "syst decay lag feed\nstore x y\nsimu 0 2 0.1\ndisp x y\n"},
+    FixedFile{"again.t", "\" a command file that runs itself\nwrite 'again'\nagain\n"},
     FixedFile{"measured.csv", "t,x\n0,1\n0.5,0.6\n1,0.37\n1.5,0.22\n2,0.14\n"},
     FixedFile{"k.par", "par k[decay]: 3\ninit x[decay]: 0.5\n"},
 };

@@ -294,6 +294,14 @@ TEST_F(SessionCommands, LoopsAndJumpsRunInMacros) {
                        "never end"),
             std::string::npos)
       << err();
+  // A command file that runs itself stops at the depth limit instead of
+  // overflowing the stack (found by session_fuzz).
+  write("again.t", "write 1\nagain\n");
+  EXPECT_FALSE(run("again"));
+  EXPECT_NE(err().find("again.t:2:1: error: command files nested more than 64 deep (does 'again.t' run "
+                       "itself?)"),
+            std::string::npos)
+      << err();
   write("nolabel.t", "MACRO nolabel\ngoto nowhere\nEND\n");
   EXPECT_FALSE(run("nolabel"));
   EXPECT_NE(err().find("no label 'nowhere' here"), std::string::npos) << err();
