@@ -12,7 +12,8 @@
 // - Work that cannot be interrupted: large spring beams are not loaded
 //   (is_quick).
 // - Processes: plotting is off and gnuplot cannot be found, so `hcopy` and
-//   the plot commands exercise everything up to starting gnuplot.
+//   the plot commands exercise everything up to starting gnuplot; the
+//   figure and its gnuplot script are then built by the harness itself.
 #include "tests/fuzz/session_harness.hpp"
 
 #include <pthread.h>
@@ -34,8 +35,10 @@
 #include <string_view>
 #include <thread>
 #include <utility>
+#include <vector>
 
 #include "blocks/registry.hpp"
+#include "interpreter/plot/gnuplot.hpp"
 #include "interpreter/session/session.hpp"
 #include "lang/ast.hpp"
 #include "lang/source.hpp"
@@ -260,6 +263,19 @@ bool run_session_input(const uint8_t* data, size_t size) {
     }
     if (echo) std::cerr << "> " << line << '\n';
     session.run_commands(std::make_shared<const Source>("<fuzz>", std::string(line), number), true);
+  }
+  // What hcopy would hand gnuplot, short of starting it: the figure of the
+  // plot state over the kept runs (some of its curves' runs may be gone)
+  // and its script.
+  if (!f.watchdog->spent() && !session.plot().empty()) {
+    const interp::Figure figure = session.plot().figure(session.runs());
+    std::vector<std::string> data;
+    for (const interp::Panel& p : figure.panels)
+      for (size_t i = 0; i < p.series.size(); ++i) data.push_back("series" + std::to_string(data.size()));
+    interp::Target target;
+    target.kind = interp::Output::File;
+    target.path = "figure.svg";
+    (void)interp::Gnuplot().script(figure, target, data);
   }
   f.watchdog->end();
   fs::current_path(caller_dir);
