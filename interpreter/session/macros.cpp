@@ -125,7 +125,7 @@ const Macro* Session::find_macro(const std::string& key, const CommandRef& call)
     SourcePtr src = read_source_file(path->string(), why);
     if (src && !looks_like_system_file(*src)) {
       // Running the file runs its commands: one that names itself would
-      // recurse until the stack overflows (found by session_fuzz).
+      // recurse until the stack overflows.
       if (frames_.size() >= kMaxMacroDepth) {
         UserError e;
         e.diagnostics.error(call.file->source, call.command().offset,

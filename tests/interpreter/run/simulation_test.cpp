@@ -334,7 +334,7 @@ END
   EXPECT_NE(e.find("steps without reaching t = 0.5 (ARK_TOO_MUCH_WORK)\n"), std::string::npos) << e;
 }
 
-// Ends whose difference overflows (found by session_fuzz: the store-point
+// Ends whose difference overflows (found while fuzzing sessions: the store-point
 // count was NaN cast to an integer) are refused before any step.
 TEST_F(Simulation, AnIntervalWhoseLengthOverflowsIsRefused) {
   write("decay.t", kDecay);

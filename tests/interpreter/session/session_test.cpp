@@ -286,8 +286,8 @@ TEST_F(SessionCommands, LoopsAndJumpsRunInMacros) {
   EXPECT_NE(err().find("cmd:1:1: error: NEXT works in macros and command files, after a FOR"),
             std::string::npos)
       << err();
-  // A step too small to change the variable would loop for ever (found by
-  // session_fuzz).
+  // A step too small to change the variable would loop for ever (found
+  // while fuzzing sessions).
   write("tiny.t", "MACRO tiny\nfor i = 1 to 2 step 1e-300\nnext i\nEND\n");
   EXPECT_FALSE(run("tiny"));
   EXPECT_NE(err().find("tiny.t:3:1: error: the STEP 1e-300 no longer changes i (at 1): the loop would "
@@ -295,7 +295,7 @@ TEST_F(SessionCommands, LoopsAndJumpsRunInMacros) {
             std::string::npos)
       << err();
   // A command file that runs itself stops at the depth limit instead of
-  // overflowing the stack (found by session_fuzz).
+  // overflowing the stack (found while fuzzing sessions).
   write("again.t", "write 1\nagain\n");
   EXPECT_FALSE(run("again"));
   EXPECT_NE(err().find("again.t:2:1: error: command files nested more than 64 deep (does 'again.t' run "
