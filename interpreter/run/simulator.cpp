@@ -73,6 +73,10 @@ class Run {
     for (size_t i = 0; i < y_.size(); ++i) y_[i] = st_.slots[m_.state_slots()[i]];
     st_.slots[m_.time_slot()] = t_;
     if (resume) start_error_ = start_run(m_, st_);
+    // The store points are counted from span / dt_, which must be a number.
+    if (start_error_.empty() && !std::isfinite((t_end_ - t_) / dt_))
+      start_error_ = "the interval from " + number(t_) + " to " + number(t_end_) +
+                     " is too long: its length is beyond the largest number";
     if (start_error_.empty()) update_modes({});
     note_conditions();
   }
@@ -160,6 +164,13 @@ class Run {
     if (y_.empty()) return true;
     std::vector<double> ydot(y_.size());
     if (problem_.rhs(t_, y_.data(), ydot.data()) == 0) return true;
+    // An interrupt (Ctrl-C) refuses the evaluation before it is made: there
+    // are no bad values to name (found by session_fuzz).
+    if (interrupt_ && interrupt_->load()) {
+      fail("interrupted at t = " + number(t_), {});
+      r_.interrupted = true;
+      return false;
+    }
     std::string which;
     const auto& sv = m_.state_variables();
     for (size_t i = 0; i < ydot.size(); ++i)

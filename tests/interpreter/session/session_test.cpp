@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "blocks/registry.hpp"
+#include "interpreter/text/number_format.hpp"
 #include "tests/interpreter/support/session_fixture.hpp"
 
 namespace clyde::test {
@@ -79,6 +80,8 @@ TEST_F(SessionCommands, TypedValuesAreCheckedWhereTheyAreTyped) {
       {"simu 0 1 -0.1", "the store interval must be positive"},
       {"simu 0 1e-320", "cmd:1:8: error: the interval from 0 to 1e-320 is too short to integrate"},
       {"simu 1e300 1e300*(1+1e-15)", "is too short to integrate"},
+      {"simu -1e308 1e308", "cmd:1:13: error: the interval from -1e+308 to 1e+308 is too long: its "
+                            "length is beyond the largest number"},
       {"error 1e-30", "cmd:1:7: error: a relative tolerance below 1e-15 cannot be met in double "
                       "precision (given 1e-30)"},
       {"error 1e-6 0", "cmd:1:12: error: the tolerance must be positive, not 0"},
@@ -251,6 +254,22 @@ TEST_F(SessionCommands, ImportedDataIsInterpolatedAndHeld) {
   EXPECT_NE(err().find("bad.csv:1:5: error: a second column named 'u'"), std::string::npos) << err();
 }
 
+// A run refused before its first step is not kept, and leaves the state
+// the last kept run ended in: disp shows it, simu cont goes on from it
+// (found while fuzzing sessions: both used the refused run's start).
+TEST_F(SessionCommands, ARefusedRunLeavesTheLastRunsState) {
+  write("decay.t", kDecay);
+  ASSERT_TRUE(run("syst decay\nsimu 0 1")) << err();
+  const double x1 = final_value("x");
+  EXPECT_FALSE(run("init x: 1e308\nsimu 0 1"));
+  EXPECT_NE(err().find("no step was made; the last run stays the latest"), std::string::npos) << err();
+  ASSERT_TRUE(run("disp x")) << err();
+  EXPECT_EQ(out(), "x = " + interp::format_number(x1, 10) + "\n");  // as disp writes it
+  ASSERT_TRUE(run("simu cont 2")) << err();
+  EXPECT_EQ(results().time.front(), 1.0);
+  EXPECT_EQ(results().number, 2);
+}
+
 TEST_F(SessionCommands, LoopsAndJumpsRunInMacros) {
   write("count.t", "MACRO count n\nlet s = 0\nfor i = 1 to n\nlet s = s + i\nnext i\n"
                    "label twice\nlet s = 2*s\nif s < 100 goto twice\nwrite s\nEND\n");
@@ -265,6 +284,22 @@ TEST_F(SessionCommands, LoopsAndJumpsRunInMacros) {
   EXPECT_NE(err().find("cmd:1:1: error: FOR without NEXT"), std::string::npos) << err();
   EXPECT_FALSE(run("next"));
   EXPECT_NE(err().find("cmd:1:1: error: NEXT works in macros and command files, after a FOR"),
+            std::string::npos)
+      << err();
+  // A step too small to change the variable would loop for ever (found
+  // while fuzzing sessions).
+  write("tiny.t", "MACRO tiny\nfor i = 1 to 2 step 1e-300\nnext i\nEND\n");
+  EXPECT_FALSE(run("tiny"));
+  EXPECT_NE(err().find("tiny.t:3:1: error: the STEP 1e-300 no longer changes i (at 1): the loop would "
+                       "never end"),
+            std::string::npos)
+      << err();
+  // A command file that runs itself stops at the depth limit instead of
+  // overflowing the stack (found while fuzzing sessions).
+  write("again.t", "write 1\nagain\n");
+  EXPECT_FALSE(run("again"));
+  EXPECT_NE(err().find("again.t:2:1: error: command files nested more than 64 deep (does 'again.t' run "
+                       "itself?)"),
             std::string::npos)
       << err();
   write("nolabel.t", "MACRO nolabel\ngoto nowhere\nEND\n");
