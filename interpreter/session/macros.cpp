@@ -134,13 +134,9 @@ const Macro* Session::find_macro(const std::string& key, const CommandRef& call)
                             call.command().verb.length());
         throw e;
       }
-      if (!load_command_file(*path, false)) {
-        UserError e;
-        e.diagnostics.error(call.file->source, call.command().offset,
-                            "the macro file '" + path->string() + "' failed to load",
-                            call.command().verb.length());
-        throw e;
-      }
+      // Its errors were reported where they are, in the file; one more at
+      // each level of a nesting would repeat them.
+      if (!load_command_file(*path, false)) throw UserError{};
       if (auto it = macros_.find(key); it != macros_.end()) return &it->second;
     }
   }

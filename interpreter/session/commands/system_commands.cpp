@@ -62,13 +62,23 @@ CheckedSystemPtr CommandRunner::imported(size_t i, const ast::BlockSpec& spec) {
   return block_system(std::move(b), name, "import " + path.filename().string());
 }
 
+namespace {
+
+// "x=springbeam(3)" -> "springbeam(3)": what follows a leading NAME=.
+std::string without_alias(const std::string& spec) {
+  const size_t eq = spec.find('='), paren = spec.find('(');
+  return eq != std::string::npos && eq < paren ? spec.substr(eq + 1) : spec;
+}
+
+}  // namespace
+
 // A block or data system made by argument i joins `systems` under a name
 // none of them has (the model would refuse it at a place with no text).
 void CommandRunner::add_made(std::vector<CheckedSystemPtr>& systems, CheckedSystemPtr made, size_t i) {
   for (const CheckedSystemPtr& s : systems)
     if (s->key == made->key)
       fail_arg(i, "another system is named '" + made->name + "'; give this one its own name: NAME=" +
-                      word(i));
+                      without_alias(word(i)));
   systems.push_back(std::move(made));
 }
 
@@ -89,6 +99,7 @@ void CommandRunner::syst() {
   std::vector<CheckedSystemPtr> systems;
   for (size_t i = 0; i < cmd_.args.size(); ++i) {
     const std::string name = word(i);
+    if (name.empty()) fail_arg(i, "expected a system file, a block or FILE.csv, not an empty name");
     // NAME=TYPE(ARGS) and DATA.csv by their form; a bare name is a system
     // file on the search path, else a block; anything else a file's path.
     Diagnostics spec_errors;

@@ -114,6 +114,9 @@ TEST_F(SessionCommands, FilesThatCannotBeReadSayWhatWasLookedFor) {
       {"list bin.t", "cmd:1:6: error: 'bin.t' is not a text file"},
       {"syst decay meas.csv meas.csv", "cmd:1:21: error: another system is named 'meas'; give this one "
                                        "its own name: NAME=meas.csv\n  syst decay meas.csv meas.csv\n"},
+      {"syst m=meas.csv m=meas.csv", "cmd:1:17: error: another system is named 'm'; give this one its "
+                                     "own name: NAME=meas.csv\n"},
+      {"syst ''", "cmd:1:6: error: expected a system file, a block or FILE.csv, not an empty name"},
   };
   for (const auto& [command, message] : cases) {
     EXPECT_FALSE(run(command)) << command;
