@@ -341,9 +341,16 @@ std::optional<ast::BlockSpec> parse_block_spec(const SourcePtr& source, uint32_t
     const raw::BlockCall& call = boost::get<raw::BlockCall>(s.body.get());
     out.type = c.name(call.type);
     out.parenthesised = call.args.has_value();
+    // Blanks around an argument are not part of it (`springbeam(2, a)`);
+    // one of blanks only is an empty argument, dropped like `arm(a,,b)`'s.
+    auto blank = [](char ch) { return ch == ' ' || ch == '\t'; };
     if (call.args)
-      for (const boost::optional<raw::Name>& a : *call.args)
-        if (a) out.args.push_back(text_of(*a));
+      for (boost::optional<raw::Name> a : *call.args) {
+        if (!a) continue;
+        while (a->begin != a->end && blank(*a->begin)) ++a->begin;
+        while (a->end != a->begin && blank(*(a->end - 1))) --a->end;
+        if (a->begin != a->end) out.args.push_back(text_of(*a));
+      }
   }
   return out;
 }

@@ -18,13 +18,23 @@ bool ends_word(char c) {
 }
 
 // Any run of characters but blanks, quotes and control bytes (non-ASCII
-// bytes are allowed: file names).
+// bytes are allowed: file names). Within parentheses that close on the
+// line blanks belong to the word, so that `simu 0 (1 + 1)` and
+// `syst b=springbeam(2, a)` are one argument each, as they are typed.
 struct word_parser : x3::parser<word_parser> {
   using attribute_type = raw::CommandArg;
   template <typename Ctx, typename RCtx, typename Attr>
   bool parse(It& first, It const& last, Ctx const&, RCtx&, Attr& attr) const {
     It j = first;
-    while (j != last && !ends_word(*j)) ++j;
+    int depth = 0;
+    while (j != last && (!ends_word(*j) || (depth > 0 && is_blank(*j)))) {
+      depth += *j == '(' ? 1 : (*j == ')' && depth > 0 ? -1 : 0);
+      ++j;
+    }
+    if (depth > 0) {  // a parenthesis left open: blanks separate after all
+      j = first;
+      while (j != last && !ends_word(*j)) ++j;
+    }
     if (j == first) return false;
     raw::CommandArg a;
     a.kind = Kind::Word;

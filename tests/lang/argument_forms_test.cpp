@@ -153,6 +153,8 @@ TEST(BlockSpec, Accepted) {
   EXPECT_EQ(block_spec("robot=arm(two.dh,mq)"), "robot = block arm() <two.dh> <mq>");
   EXPECT_EQ(block_spec("left=Arm"), "left = block Arm");
   EXPECT_EQ(block_spec("arm(a,,b,)"), "block arm() <a> <b>");
+  EXPECT_EQ(block_spec("springbeam( 2 , a )"), "block springbeam() <2> <a>");
+  EXPECT_EQ(block_spec("arm(a, ,b)"), "block arm() <a> <b>");
   EXPECT_EQ(block_spec("arm(my file.dh,x=1,f\xc3\xa9.dh)"),
             "block arm() <my file.dh> <x=1> <f\xc3\xa9.dh>");
   EXPECT_EQ(block_spec("data.csv"), "file data.csv");

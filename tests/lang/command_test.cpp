@@ -68,6 +68,10 @@ TEST(Commands, Words) {
   EXPECT_EQ(one("plot theta1[mqvalue]"), "plot word(theta1[mqvalue])");
   EXPECT_EQ(one("simu 0 2*pi"), "simu word(0) word(2*pi)");
   EXPECT_EQ(one("disp -1.55 +x ( a,b"), "disp word(-1.55) word(+x) word(() word(a,b)");
+  // Blanks within parentheses that close belong to the word.
+  EXPECT_EQ(one("simu 0 (1 + 1) 0.5"), "simu word(0) word((1 + 1)) word(0.5)");
+  EXPECT_EQ(one("syst b=springbeam(2, a) x"), "syst word(b=springbeam(2, a)) word(x)");
+  EXPECT_EQ(one("plot x(t) y( t )"), "plot word(x(t)) word(y( t ))");
   EXPECT_EQ(one("get f\xc3\xa9.par"), "get word(f\xc3\xa9.par)");  // UTF-8 file names
   EXPECT_EQ(one("plot x[ y"), "plot word(x[) word(y)");
 }
