@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <regex>
+#include <cstring>
+#include <string>
 
 namespace clyde::interp::gnuplot_detail {
 namespace {
@@ -73,14 +74,22 @@ bool crosses(double ax, double ay, double bx, double by, double x0, double y0, d
 
 Canvas canvas_of(const std::string& terminal) {
   Canvas c;
-  static const std::regex size(R"( size ([0-9.]+)(in)?,([0-9.]+)(in)?)");
-  std::smatch m;
-  if (std::regex_search(terminal, m, size)) {
-    const double unit = m[2].matched ? 72 : 1;  // pdf: inches of 72 points
-    c.width = std::atof(m[1].str().c_str()) * unit;
-    c.height = std::atof(m[3].str().c_str()) * unit;
-  } else {
-    c.width = 640, c.height = 480;  // gnuplot's own window size
+  c.width = 640, c.height = 480;  // gnuplot's own window size
+  // " size W,H" or " size Win,Hin" (pdf: inches of 72 points).
+  if (const size_t at = terminal.find(" size "); at != std::string::npos) {
+    const char* p = terminal.c_str() + at + 6;
+    char* end = nullptr;
+    const double w = std::strtod(p, &end);
+    const bool inches = std::strncmp(end, "in", 2) == 0;
+    p = end + (inches ? 2 : 0);
+    if (end != terminal.c_str() + at + 6 && *p == ',') {
+      const double h = std::strtod(p + 1, &end);
+      if (end != p + 1 && w > 0 && h > 0) {
+        const double unit = inches ? 72 : 1;
+        c.width = w * unit;
+        c.height = h * unit;
+      }
+    }
   }
   if (terminal.rfind("set terminal dumb", 0) == 0) c.char_w = c.line_h = 1;
   return c;

@@ -141,6 +141,11 @@ TEST(Canvas, SizesComeFromTheTerminalLine) {
   const Canvas dumb = canvas_of("set terminal dumb size 79,24 nofeed noenhanced mono");
   EXPECT_DOUBLE_EQ(dumb.height, 24);
   EXPECT_DOUBLE_EQ(dumb.char_w, 1);
+  // No size, or one unreadable: gnuplot's own 640 by 480.
+  for (const char* line : {"set terminal svg", "set terminal svg size ,3", "set terminal svg size 8x6"}) {
+    EXPECT_DOUBLE_EQ(canvas_of(line).width, 640) << line;
+    EXPECT_DOUBLE_EQ(canvas_of(line).height, 480) << line;
+  }
 }
 
 TEST(TicSteps, AShortPanelGetsFewerTicks) {
