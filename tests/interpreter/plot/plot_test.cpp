@@ -106,7 +106,6 @@ Svg parse_svg(const std::string& svg) {
     out.borders.push_back(r);
   }
   const std::string open = "<g id=\"gnuplot_plot_";
-  static const std::regex path(R"(<path stroke='(rgb\([^)]*\))'\s*d='([^']*)')");
   static const std::regex width(R"re(stroke-width="([0-9.]+)")re");
   for (size_t at = svg.find(open); at != std::string::npos; at = svg.find(open, at + 1)) {
     // A plot element runs to the next one or to the border drawn on top.
@@ -119,11 +118,21 @@ Svg parse_svg(const std::string& svg) {
     for (size_t b = 0; b < borders.size(); ++b)
       if (borders[b].first < at) c.panel = b;
     c.texts = texts_in(group);
-    for (std::sregex_iterator it(group.begin(), group.end(), path), end; it != end; ++it) {
-      c.colour = std::regex_replace(std::string((*it)[1]), std::regex(" +"), " ");
-      for (auto& s : subpaths((*it)[2])) c.strokes.push_back(std::move(s));
+    // <path stroke='rgb(...)'  d='M ...'>, found by hand: a regex's [^']*
+    // recurses once a character in libstdc++, and a long curve overflows
+    // the stack under AddressSanitizer.
+    const std::string tag = "<path stroke='";
+    for (size_t p = group.find(tag); p != std::string::npos; p = group.find(tag, p + 1)) {
+      const size_t colour_end = group.find('\'', p + tag.size());
+      const size_t d = group.find("d='", colour_end);
+      const size_t d_end = d == std::string::npos ? d : group.find('\'', d + 3);
+      if (colour_end == std::string::npos || d_end == std::string::npos) break;
+      const std::string colour = group.substr(p + tag.size(), colour_end - p - tag.size());
+      if (colour.rfind("rgb(", 0) != 0) continue;
+      c.colour = std::regex_replace(colour, std::regex(" +"), " ");
+      for (auto& s : subpaths(group.substr(d + 3, d_end - d - 3))) c.strokes.push_back(std::move(s));
       // The stroke width sits on the <g> that encloses the path.
-      const std::string before = group.substr(0, static_cast<size_t>(it->position()));
+      const std::string before = group.substr(0, p);
       for (auto wi = std::sregex_iterator(before.begin(), before.end(), width);
            wi != std::sregex_iterator(); ++wi)
         c.width = (*wi)[1];
