@@ -136,7 +136,9 @@ LegendPlace legend_place(const Panel& panel, std::pair<Range, Range>& ranges,
   const double h = (static_cast<double>(entries) + 1.5) * canvas.line_h / area_h;
   if (w >= 1 || h >= 0.5) return LegendPlace::Below;
   const auto free = [&](double x0, double y0) {
-    const auto& [xr, yr] = ranges;
+    // Named references, not a structured binding: clang 14 cannot capture those.
+    const Range& xr = ranges.first;
+    const Range& yr = ranges.second;
     const auto gx = [&](double v) { return (v - xr.first) / (xr.second - xr.first); };
     const auto gy = [&](double v) { return (v - yr.first) / (yr.second - yr.first); };
     const double x1 = x0 + w, y1 = y0 + h;
