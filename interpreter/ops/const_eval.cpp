@@ -107,8 +107,6 @@ std::string text_of(const ast::Expr& e, const SourcePtr& source) {
   return t;
 }
 
-// Ten digits, as the other notes on values.
-std::string number(double x) { return format_number(x, 10); }
 
 std::string explain(const ast::Expr& e, const SourcePtr& source, Evaluator& ev) {
   const auto value = ev.eval(e);
@@ -118,9 +116,9 @@ std::string explain(const ast::Expr& e, const SourcePtr& source, Evaluator& ev) 
     const auto v = ev.eval(*o);
     if (v && !std::isfinite(*v)) return explain(*o, source, ev);
     if (v && !std::holds_alternative<ast::Number>(o->node))
-      given += (given.empty() ? " for " : ", ") + text_of(*o, source) + " = " + number(*v);
+      given += (given.empty() ? " for " : ", ") + text_of(*o, source) + " = " + format_number(*v, kMessageDigits);
   }
-  return text_of(e, source) + " = " + number(*value) + given;
+  return text_of(e, source) + " = " + format_number(*value, kMessageDigits) + given;
 }
 
 }  // namespace

@@ -10,8 +10,6 @@
 namespace clyde::interp {
 namespace {
 
-std::string number(double x) { return format_number(x, 10); }
-
 constexpr size_t kMaxNotes = 3;
 
 }  // namespace
@@ -26,7 +24,7 @@ std::vector<Diagnostic> non_finite_notes(const Model& m, const std::vector<doubl
         if (!std::isfinite(slots[w]))
           for (int v : m.variables_in_slot(w))
             if (m.variables()[v].system == st.system)
-              bad += (bad.empty() ? "" : ", ") + m.qualified_name(v) + " = " + number(slots[w]);
+              bad += (bad.empty() ? "" : ", ") + m.qualified_name(v) + " = " + format_number(slots[w], kMessageDigits);
       if (bad.empty()) continue;
       Diagnostic n;
       n.severity = Severity::Note;
@@ -45,7 +43,7 @@ std::vector<Diagnostic> non_finite_notes(const Model& m, const std::vector<doubl
     for_each_ref(st.ast->value, [&](const ast::Ref& r) {
       const int v = variable_of(r);
       if (v < 0) return;
-      const std::string item = r.name.text + " = " + number(slots[m.variables()[v].slot]);
+      const std::string item = r.name.text + " = " + format_number(slots[m.variables()[v].slot], kMessageDigits);
       if (operands.find(item) == std::string::npos)
         operands += (operands.empty() ? "" : ", ") + item;
     });
@@ -61,7 +59,7 @@ std::vector<Diagnostic> non_finite_notes(const Model& m, const std::vector<doubl
     n.source = sys.source;
     n.offset = st.ast->target.name.offset;
     n.length = st.ast->target.name.length();
-    n.message = m.qualified_name(st.variable) + " = " + number(slots[st.target]) +
+    n.message = m.qualified_name(st.variable) + " = " + format_number(slots[st.target], kMessageDigits) +
                 (part.empty() ? "" : ": " + part) +
                 (operands.empty() ? "" : " (with " + operands + ")");
     notes.push_back(n);

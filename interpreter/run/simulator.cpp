@@ -14,7 +14,7 @@ namespace {
 constexpr int kMaxModeIterations = 32;
 
 // Ten digits: enough to tell times and values apart in a message.
-std::string number(double x) { return format_number(x, 10); }
+std::string number(double x) { return format_number(x, kMessageDigits); }
 
 class Run {
  public:

@@ -112,7 +112,7 @@ int CommandRunner::variable(std::string_view name, std::string_view system, uint
     return v;
   }
   const std::vector<int> found = m.resolve_name(key);
-  if (found.empty() && key == "t")
+  if (s_.names_time(key))
     fail(offset, "'t' is the time, which '" + cmd_.verb.text + "' does not take", length);
   if (found.empty()) {
     std::vector<std::string> names;
@@ -144,8 +144,7 @@ int CommandRunner::variable(size_t i) {
 }
 
 int CommandRunner::variable_or_time(size_t i) {
-  const std::string name = ast::lower(word(i));
-  if (name == "t" && s_.model() && s_.model()->resolve_name(name).empty()) return kTime;
+  if (s_.model() && s_.names_time(ast::lower(word(i)))) return kTime;
   return variable(i);
 }
 

@@ -115,6 +115,10 @@ std::optional<double> Session::current_time() const {
 // `par` shows them in full.
 constexpr int kChangedDigits = 6;
 
+bool Session::names_time(std::string_view key) const {
+  return key == "t" && (!model_ || model_->resolve_name(std::string(key)).empty());
+}
+
 std::vector<Diagnostic> Session::why_not_finite() const {
   if (!run_state_.valid || !model_) return {};
   return non_finite_notes(*model_, run_state_.slots);
@@ -239,7 +243,7 @@ std::optional<double> Session::name_value_at(size_t level, const ast::Ref& r, co
     }
     if (found.size() == 1)
       if (auto v = current_value(found[0])) return v;
-    if (found.empty() && !r.system && r.name.key == "t")
+    if (!r.system && names_time(r.name.key))
       if (auto t = current_time()) return t;  // the time, declared or not
   }
   std::vector<std::string> known;

@@ -129,6 +129,9 @@ class Session {
   // The time reached by the last run, whether or not a system declares TIME
   // (`t` in commands); null before any run.
   std::optional<double> current_time() const;
+  // Whether a command's name (lower case, no system) is the time: `t` when no
+  // variable of the model is named so.
+  bool names_time(std::string_view key) const;
   // After a run whose final values are not all finite: notes on the first
   // statements that are not, with the operation that made each value.
   std::vector<Diagnostic> why_not_finite() const;

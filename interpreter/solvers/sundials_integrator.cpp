@@ -16,7 +16,7 @@ namespace clyde::interp::sundials {
 
 namespace {
 
-std::string number(double x) { return format_number(x, 10); }
+std::string number(double x) { return format_number(x, kMessageDigits); }
 
 // SUNDIALS messages end with a full stop; our sentences add their own.
 std::string trimmed(std::string s) {

@@ -7,6 +7,9 @@
 
 namespace clyde::interp {
 
+// Values and times in messages: ten significant digits, enough to tell them apart.
+inline constexpr int kMessageDigits = 10;
+
 // The shortest text that reads back to the same double ("0.1", "1e-08").
 std::string format_number(double x);
 

@@ -92,7 +92,7 @@ std::vector<int> CommandRunner::store_list() {
     Diagnostics diags;
     const std::optional<ast::Ref> ref = parse_reference(text, 0, static_cast<uint32_t>(name.size()), diags);
     if (!ref) fail(cmd_.offset, "the store list's '" + name + "' is not a variable name", cmd_.verb.length());
-    if (!ref->system && ref->name.key == "t" && m.resolve_name("t").empty()) continue;  // the time
+    if (!ref->system && s_.names_time(ref->name.key)) continue;  // the time
     const int v = variable(ref->name.text, ref->system ? ref->system->text : std::string(), cmd_.offset,
                            cmd_.verb.length());
     if (m.variables()[v].kind == VarKind::Time) continue;  // time is always stored
@@ -113,7 +113,7 @@ void CommandRunner::store() {
   std::vector<std::string> names;
   for (size_t i = 0; i < cmd_.args.size(); ++i) {
     // Time is always stored; other names are checked now when they can be.
-    if (s_.model() ? variable_or_time(i) == kTime : ast::lower(word(i)) == "t") continue;
+    if (s_.model() ? variable_or_time(i) == kTime : s_.names_time(ast::lower(word(i)))) continue;
     names.push_back(word(i));
   }
   s_.set_store_names(names);
