@@ -11,7 +11,7 @@ clyde_room(clyde_text ${I}/text SOURCES text/suggest.cpp text/number_format.cpp
 clyde_room(clyde_system ${I}/system
            SOURCES system/block.cpp system/block_registry.cpp system/parameter_range.cpp
                    system/block_doc.cpp system/doc_tables.cpp
-           PRIVATE clyde_text)
+           PUBLIC Eigen3::Eigen PRIVATE clyde_text)
 
 # Expression semantics: the tape's operations, the built-in functions, and
 # constant evaluation of expressions (the same arithmetic as the tape).

@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "interpreter/system/analytic_response.hpp"
 #include "interpreter/system/block_registry.hpp"
 #include "interpreter/system/block_variable.hpp"
 #include "interpreter/system/declarations.hpp"
@@ -56,6 +57,11 @@ class Block {
   std::string start(BlockValues& values);
   // Computes unit `unit`: reads its inputs from `values`, writes its outputs.
   virtual void evaluate(int unit, BlockValues& values) = 0;
+
+  // A block that knows its transfer function exactly returns it (valid for
+  // the parameters of its last start()); others return null and are
+  // linearised like any system.
+  virtual const AnalyticResponse* analytic() const { return nullptr; }
 
  protected:
   // Each returns the new variable's index.
