@@ -4,11 +4,19 @@ clyde_room(clyde_blocks_arm blocks/arm
   SOURCES arm/chain.cpp arm/dynamics.cpp arm/dh_table.cpp arm/thesis.cpp
   PUBLIC Eigen3::Eigen PRIVATE clyde_text)
 
+# clyde_blocks_beam: thesis chapter 4's one-link flexible arm (beam_exact,
+# beam_modal) and the beam math they share; sees only the block interface.
+clyde_room(clyde_blocks_beam blocks/beam
+  SOURCES beam/frequency_equations.cpp beam/cantilever_modes.cpp beam/exact_response.cpp
+          beam/exact_analysis.cpp beam/beam_block_base.cpp beam/beam_exact_block.cpp
+          beam/beam_modal_block.cpp
+  PUBLIC Eigen3::Eigen Boost::headers clyde_system)
+
 # clyde_blocks: the native blocks (arm, mq3, springbeam, import) and their
 # registration; they see only the interpreter's block interface.
 clyde_room(clyde_blocks blocks
   SOURCES arm_block.cpp mq3_block.cpp spring_beam.cpp import_block.cpp registry.cpp
-  PUBLIC clyde_blocks_arm clyde_system)
+  PUBLIC clyde_blocks_arm clyde_blocks_beam clyde_system)
 
 # update_block_tables docs/blocks.md: regenerates the doc's block tables from
 # the declarations (build/update_block_tables, beside build/clyde).

@@ -1,6 +1,8 @@
 #include "blocks/registry.hpp"
 
 #include "blocks/arm_block.hpp"
+#include "blocks/beam/beam_exact_block.hpp"
+#include "blocks/beam/beam_modal_block.hpp"
 #include "blocks/import_block.hpp"
 #include "blocks/mq3_block.hpp"
 #include "blocks/spring_beam.hpp"
@@ -24,6 +26,17 @@ void register_all() {
        .make = &SpringBeamBlock::make,
        .arguments = "[n] [a]: n parts, an integer >= 1 and <= 4096 (default 2); a (or 4-38a) for "
                     "k = n E I/L (eq. 4-38a) instead of k = (n+1) E I/L (eq. 4-38)"});
+  interp::register_block(
+      {.name = "beam_exact",
+       .summary = "the one-link flexible arm by its exact transfer functions (thesis 4.2)",
+       .make = &beam::BeamExactBlock::make,
+       .arguments = "[N]: the flexible modes of its modal expansion, used to simulate (an integer "
+                    ">= 1 and <= 200, default 8); linear analysis uses G itself"});
+  interp::register_block(
+      {.name = "beam_modal",
+       .summary = "the one-link flexible arm with N cantilever modes (thesis 4.3)",
+       .make = &beam::BeamModalBlock::make,
+       .arguments = "[N]: the cantilever modes (an integer >= 1 and <= 200, default 8)"});
   interp::register_block(
       {.name = "import",
        .summary = "measured data from a CSV file: one output a column, interpolated in time",

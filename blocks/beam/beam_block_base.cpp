@@ -1,0 +1,93 @@
+#include "blocks/beam/beam_block_base.hpp"
+
+#include <cstdlib>
+
+#include "interpreter/system/parameter_range.hpp"
+
+namespace clyde::blocks::beam {
+
+LinearBeamBlock::LinearBeamBlock() {
+  // Thesis section 4.2.2's beam: L = rho = 1, I0 = m = 0, EI = 50.
+  ei_ = declare_parameter({.name = "EI", .unit = "N m^2", .value = 50, .above = 0,
+                           .doc = "bending stiffness"});
+  rho_ = declare_parameter({.name = "rho", .unit = "kg/m", .value = 1, .above = 0,
+                            .doc = "mass per unit length"});
+  l_ = declare_parameter({.name = "L", .unit = "m", .value = 1, .above = 0, .doc = "length"});
+  i0_ = declare_parameter({.name = "I0", .unit = "kg m^2", .value = 0, .min = 0,
+                           .doc = "hub inertia"});
+  m_ = declare_parameter({.name = "m", .unit = "kg", .value = 0, .min = 0, .doc = "tip mass"});
+  a_ = declare_parameter({.name = "a", .unit = "m", .value = 0, .min = 0,
+                          .doc = "0: tau at the hub; 0 < a <= L: the force tau/a normal to the beam at x = a "
+                                 "(Fig. 4.23)"});
+  tau_ = declare_input({.name = "tau", .unit = "N m", .value = 0,
+                        .doc = "hub torque (with a > 0: the force's moment F a about the hinge)"});
+  outputs_.push_back(declare_output({.name = "theta", .unit = "rad", .doc = "hub angle",
+                                     .depends_on = interp::no_inputs()}));
+  outputs_.push_back(declare_output({.name = "yL", .unit = "m",
+                                     .doc = "tip deflection y(L), from the hub's rotating axis",
+                                     .depends_on = interp::no_inputs()}));
+  outputs_.push_back(declare_output({.name = "thetatip", .unit = "rad",
+                                     .doc = "tip angle theta + y(L)/L",
+                                     .depends_on = interp::no_inputs()}));
+}
+
+void LinearBeamBlock::finish() {
+  output_unit_ = declare_unit(outputs_);
+  std::vector<int> derivatives;
+  for (int s : states_) derivatives.push_back(derivative_of(s));
+  declare_unit(derivatives);
+}
+
+std::string LinearBeamBlock::read(interp::BlockValues& v, BeamParameters& p) const {
+  p = {.EI = v.get(ei_), .rho = v.get(rho_), .L = v.get(l_), .I0 = v.get(i0_), .m = v.get(m_),
+       .a = v.get(a_)};
+  if (p.a > p.L)
+    return "a (the force's distance from the hinge) must be <= L = " + std::to_string(p.L) +
+           ", not " + std::to_string(p.a);
+  return "";
+}
+
+void LinearBeamBlock::set_realisation(Eigen::MatrixXd A, Eigen::VectorXd B, Eigen::MatrixXd C) {
+  A_ = std::move(A);
+  B_ = std::move(B);
+  C_ = std::move(C);
+  x_.resize(A_.rows());
+  y_.resize(A_.rows());
+}
+
+void LinearBeamBlock::evaluate(int unit, interp::BlockValues& v) {
+  for (size_t i = 0; i < states_.size(); ++i) x_(static_cast<Eigen::Index>(i)) = v.get(states_[i]);
+  if (unit == output_unit_) {
+    const Eigen::Vector3d out = C_ * x_;
+    for (int i = 0; i < 3; ++i) v.set(outputs_[static_cast<size_t>(i)], out(i));
+    return;
+  }
+  y_.noalias() = A_ * x_;
+  y_ += B_ * v.get(tau_);
+  for (size_t i = 0; i < states_.size(); ++i)
+    v.set(derivative_of(states_[i]), y_(static_cast<Eigen::Index>(i)));
+}
+
+bool parse_modes(const std::vector<std::string>& args, int fallback, int& modes, std::string& error) {
+  static const interp::Range kModes{.min = 1, .max = 200, .integer = true};
+  modes = fallback;
+  if (args.size() > 1) {
+    error = "expected one argument, the number of modes";
+    return false;
+  }
+  if (args.empty()) return true;
+  char* end = nullptr;
+  const double v = std::strtod(args[0].c_str(), &end);
+  if (args[0].empty() || *end) {
+    error = "expected the number of modes, not '" + args[0] + "'";
+    return false;
+  }
+  if (auto problem = interp::check_range("N", kModes, v)) {
+    error = *problem;
+    return false;
+  }
+  modes = static_cast<int>(v);
+  return true;
+}
+
+}  // namespace clyde::blocks::beam
