@@ -5,12 +5,13 @@ clyde_room(clyde_blocks_arm blocks/arm
   PUBLIC Eigen3::Eigen PRIVATE clyde_text)
 
 # clyde_blocks_beam: thesis chapter 4's one-link flexible arm (beam_exact,
-# beam_modal) and the beam math they share; sees only the block interface.
+# beam_modal) and the beam math they share; sees only the block interface
+# and the number formatter.
 clyde_room(clyde_blocks_beam blocks/beam
   SOURCES beam/frequency_equations.cpp beam/cantilever_modes.cpp beam/exact_response.cpp
           beam/exact_analysis.cpp beam/beam_block_base.cpp beam/beam_exact_block.cpp
           beam/beam_modal_block.cpp
-  PUBLIC Eigen3::Eigen Boost::headers clyde_system)
+  PUBLIC Eigen3::Eigen Boost::headers clyde_system PRIVATE clyde_text)
 
 # clyde_blocks: the native blocks (arm, mq3, springbeam, import) and their
 # registration; they see only the interpreter's block interface.

@@ -3,6 +3,7 @@
 #include <cstdlib>
 
 #include "interpreter/system/parameter_range.hpp"
+#include "interpreter/text/number_format.hpp"
 
 namespace clyde::blocks::beam {
 
@@ -42,8 +43,8 @@ std::string LinearBeamBlock::read(interp::BlockValues& v, BeamParameters& p) con
   p = {.EI = v.get(ei_), .rho = v.get(rho_), .L = v.get(l_), .I0 = v.get(i0_), .m = v.get(m_),
        .a = v.get(a_)};
   if (p.a > p.L)
-    return "a (the force's distance from the hinge) must be <= L = " + std::to_string(p.L) +
-           ", not " + std::to_string(p.a);
+    return "a (the force's distance from the hinge) must be <= L = " + interp::format_number(p.L) +
+           ", not " + interp::format_number(p.a);
   return "";
 }
 

@@ -79,7 +79,9 @@ TEST(BeamModal, ConvergesToTheExactModel) {
       if (previous_g > 0) {
         const double rate = std::log2(previous_g / error_g);
         EXPECT_NEAR(rate, c.order, 0.5) << "N = " << n;
-        if (previous_w > 1e-9) EXPECT_LT(error_w, previous_w);
+        if (previous_w > 1e-9) {
+          EXPECT_LT(error_w, previous_w);
+        }
       }
       previous_w = error_w;
       previous_g = error_g;
