@@ -91,6 +91,11 @@ if(CLYDE_BENCH)
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/bench/rhs_instructions.sh
                    $<TARGET_FILE:arm_rhs_bench> 1.3 1.05)
   set_tests_properties(bench.rhs_instructions PROPERTIES LABELS bench SKIP_RETURN_CODE 77)
+  # The exact beam's Bode, poles and zeros (blocks/beam).
+  add_executable(beam_exact_bench bench/beam_exact_bench.cpp)
+  target_link_libraries(beam_exact_bench PRIVATE clyde_blocks_beam benchmark::benchmark)
+  add_test(NAME bench.beam_exact COMMAND beam_exact_bench --benchmark_min_time=0.01)
+  set_tests_properties(bench.beam_exact PROPERTIES LABELS bench)
   # Fails when set-up or disp grows faster than linearly in the model.
   add_executable(model_size_bench bench/model_size_bench.cpp blocks/support/random_chain.cpp)
   target_link_libraries(model_size_bench PRIVATE clyde_session clyde_blocks clyde_test_tree
