@@ -80,16 +80,21 @@ std::vector<Complex> channel_zeros(const BeamParameters& p, Channel which, int c
   return zeros;
 }
 
-double residue(const BeamParameters& p, Channel which, double omega, double radius) {
+std::array<double, 3> residues(const BeamParameters& p, double omega, double radius) {
   constexpr int kPoints = 32;
   const Complex pole(0, omega);
-  Complex sum = 0;
+  std::array<Complex, 3> sum = {};
   for (int i = 0; i < kPoints; ++i) {
     const Complex offset = std::polar(radius, 2 * std::numbers::pi * (i + 0.5) / kPoints);
-    sum += at(p, which, pole + offset) * offset;
+    const Channels g = exact_response(p, pole + offset);
+    sum[0] += g.theta * offset;
+    sum[1] += g.deflection * offset;
+    sum[2] += g.tip_angle * offset;
   }
   // The residue in s, times d(s^2)/ds = 2 j omega: the residue in s^2.
-  return (sum / double(kPoints) * 2.0 * pole).real();
+  std::array<double, 3> out;
+  for (size_t c = 0; c < 3; ++c) out[c] = (sum[c] / double(kPoints) * 2.0 * pole).real();
+  return out;
 }
 
 interp::StateSpace modal_state_space(const BeamParameters& p, int modes) {
@@ -111,7 +116,8 @@ interp::StateSpace modal_state_space(const BeamParameters& p, int modes) {
     ss.A(q, q + 1) = 1;
     ss.A(q + 1, q) = -omega * omega;
     ss.B(q + 1, 0) = 1;
-    for (int c = 0; c < 3; ++c) ss.C(c, q) = residue(p, static_cast<Channel>(c), omega, radius);
+    const std::array<double, 3> r = residues(p, omega, radius);
+    for (int c = 0; c < 3; ++c) ss.C(c, q) = r[static_cast<size_t>(c)];
   }
   return ss;
 }

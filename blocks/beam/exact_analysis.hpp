@@ -4,6 +4,7 @@
 // expansion through the residues at the poles.
 #pragma once
 
+#include <array>
 #include <complex>
 #include <string>
 #include <vector>
@@ -33,7 +34,11 @@ std::vector<Complex> channel_zeros(const BeamParameters& p, Channel which, int c
 // lim (s^2 + omega^2) G(s): the trapezoid rule on a circle of radius
 // `radius` around j omega (32 points; exact to rounding when no other pole
 // or zero lies within 4 radii).
-double residue(const BeamParameters& p, Channel which, double omega, double radius);
+// All three channels' residues, in the order of Channel, from one solve a point.
+std::array<double, 3> residues(const BeamParameters& p, double omega, double radius);
+inline double residue(const BeamParameters& p, Channel which, double omega, double radius) {
+  return residues(p, omega, radius)[static_cast<size_t>(which)];
+}
 
 // The modal expansion G(s) = c0/(I_t s^2) + sum_k R_k/(s^2 + omega_k^2) with
 // `modes` flexible modes: states (q0, q0', q1, q1', ...), q0'' = tau/I_t,
