@@ -182,6 +182,36 @@ TEST(BeamExact, TipAngleZerosDependOnTheBeamAlone) {
   }
 }
 
+// How many zeros minus poles of a channel lie inside the square
+// [lo, hi] x [lo, hi] of the first quadrant: the winding of G around it.
+double winding(const BeamParameters& p, Channel c, double lo, double hi) {
+  const int points = 8000;  // an edge: steps far below the distance lo to the poles
+  const C corners[5] = {{lo, lo}, {hi, lo}, {hi, hi}, {lo, hi}, {lo, lo}};
+  double total = 0;
+  C previous = channel_value(exact_response(p, corners[0]), c);
+  for (int e = 0; e < 4; ++e)
+    for (int i = 1; i <= points; ++i) {
+      const C g = channel_value(
+          exact_response(p, corners[e] + (corners[e + 1] - corners[e]) * (double(i) / points)), c);
+      total += std::arg(g / previous);
+      previous = g;
+    }
+  return total / (2 * std::numbers::pi);
+}
+
+TEST(BeamExact, TheAxesHoldEveryZeroOfTheTorquedBeam) {
+  // G is analytic off the imaginary axis, so a zero winding of each channel
+  // around the quadrant's square means no zero there: the axes, where
+  // channel_zeros looks, hold them all (up to |s| ~ 3000 here).
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(winding(kLoaded, static_cast<Channel>(c), 5, 3000), 0, 1e-6) << "channel " << c;
+  // Not so the beam forced at its tip: its deflection has a zero off the
+  // axes (one of four, +-sigma +-j omega), which channel_zeros does not find.
+  BeamParameters tip = kLoaded;
+  tip.a = tip.L;
+  EXPECT_NEAR(winding(tip, Channel::Deflection, 5, 3000), 1, 1e-6);
+}
+
 TEST(BeamExact, ModalExpansionConvergesToG) {
   // C (sI - A)^-1 B of the expansion with N modes against G off the poles;
   // the error falls as N^-3 for the unit beam (measured 6.0e-4, 8.7e-5,
