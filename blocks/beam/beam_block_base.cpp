@@ -33,6 +33,9 @@ LinearBeamBlock::LinearBeamBlock() {
 }
 
 void LinearBeamBlock::finish() {
+  // At rest until the first start() sets the realisation.
+  const Eigen::Index n = static_cast<Eigen::Index>(states_.size());
+  set_realisation(Eigen::MatrixXd::Zero(n, n), Eigen::VectorXd::Zero(n), Eigen::MatrixXd::Zero(3, n));
   output_unit_ = declare_unit(outputs_);
   std::vector<int> derivatives;
   for (int s : states_) derivatives.push_back(derivative_of(s));

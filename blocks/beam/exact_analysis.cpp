@@ -123,6 +123,7 @@ interp::StateSpace modal_state_space(const BeamParameters& p, int modes) {
 }
 
 Complex ExactAnalysis::response(int output, int, Complex s) const {
+  if (output < 0 || output > 2) return {std::nan(""), std::nan("")};
   return at(p_, static_cast<Channel>(output), s);
 }
 
@@ -137,6 +138,7 @@ std::vector<Complex> ExactAnalysis::poles(int count) const {
 }
 
 std::vector<Complex> ExactAnalysis::zeros(int output, int, int count) const {
+  if (output < 0 || output > 2) return {};
   return channel_zeros(p_, static_cast<Channel>(output), count);
 }
 

@@ -33,7 +33,7 @@ std::vector<Complex> channel_zeros(const BeamParameters& p, Channel which, int c
 // The residue of a channel in s^2 at the pole s^2 = -omega^2, that is
 // lim (s^2 + omega^2) G(s): the trapezoid rule on a circle of radius
 // `radius` around j omega (32 points; exact to rounding when no other pole
-// or zero lies within 4 radii).
+// lies within 4 radii: the error falls as (radius / distance)^32).
 // All three channels' residues, in the order of Channel, from one solve a point.
 std::array<double, 3> residues(const BeamParameters& p, double omega, double radius);
 inline double residue(const BeamParameters& p, Channel which, double omega, double radius) {

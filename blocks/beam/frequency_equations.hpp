@@ -22,8 +22,8 @@ double pinned_free(double x);
 double hub_beam_tip(double x, double Ih, double Mt);
 
 // The first `count` roots x > 0 of f, in increasing order: sign changes on
-// a grid of spacing `step` from `step`/8 (preceded by a geometric grid down
-// to 1e-3 step, for the small roots of a heavy tip mass), each refined by
+// a grid that doubles from 1e-3 step up to step/8 (for the small first root
+// of a heavy tip mass or hub) and then has spacing `step`, each refined by
 // Boost's toms748_solve to full double precision. Stops at x = limit with
 // fewer roots if there are no more. The functions above have roots spaced
 // about pi apart, so a step of pi/16 cannot step over two.
