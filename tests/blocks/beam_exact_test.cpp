@@ -182,6 +182,20 @@ TEST(BeamExact, TipAngleZerosDependOnTheBeamAlone) {
   }
 }
 
+TEST(BeamExact, TheReferenceVanishesAtEveryZeroFound) {
+  // Each channel's zeros, on either axis, checked by the 100-digit
+  // formulation: there it is 1e-9 of its size 1 % away.
+  for (const BeamParameters& p : {kUnit, kLoaded})
+    for (int c = 0; c < 3; ++c)
+      for (C z : channel_zeros(p, static_cast<Channel>(c), 12)) {
+        auto value = [&](C s) {
+          const test::BeamReference r = test::beam_reference(p.EI, p.rho, p.L, p.I0, p.m, s);
+          return std::abs(c == 0 ? r.theta : c == 1 ? r.deflection : r.tip_angle);
+        };
+        EXPECT_LT(value(z), 1e-9 * value(z * 1.01)) << "channel " << c << ", zero " << z;
+      }
+}
+
 // How many zeros minus poles of a channel lie inside the square
 // [lo, hi] x [lo, hi] of the first quadrant: the winding of G around it.
 double winding(const BeamParameters& p, Channel c, double lo, double hi) {
