@@ -9,7 +9,7 @@ clyde_room(clyde_blocks_arm blocks/arm
 # and the number formatter.
 clyde_room(clyde_blocks_beam blocks/beam
   SOURCES beam/frequency_equations.cpp beam/cantilever_modes.cpp beam/exact_response.cpp
-          beam/exact_analysis.cpp beam/beam_block_base.cpp beam/beam_exact_block.cpp
+          beam/exact_analysis.cpp beam/off_axis_zeros.cpp beam/beam_block_base.cpp beam/beam_exact_block.cpp
           beam/beam_modal_block.cpp
   PUBLIC Eigen3::Eigen Boost::headers clyde_system PRIVATE clyde_text)
 

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "blocks/beam/frequency_equations.hpp"
+#include "blocks/beam/off_axis_zeros.hpp"
 
 namespace clyde::blocks::beam {
 
@@ -72,6 +73,14 @@ std::vector<Complex> channel_zeros(const BeamParameters& p, Channel which, int c
   std::vector<std::pair<double, Complex>> all;
   add_pairs(all, on_imaginary, w0, true);
   add_pairs(all, on_real, w0, false);
+  // The forced beam's channels may vanish off the axes too, in fours:
+  // s, its conjugate and their negatives (G is a real function of s^2).
+  // The torqued beam's do not (the argument principle finds none; tested).
+  if (p.a > 0) {
+    const double off_limit = std::max(real_limit, on_real.empty() ? 0.0 : on_real.back());
+    for (Complex z : off_axis_zeros([&](Complex s) { return at(p, which, s); }, w0, off_limit))
+      for (Complex e : {z, std::conj(z), -std::conj(z), -z}) all.push_back({std::abs(z), e});
+  }
   std::stable_sort(all.begin(), all.end(),
                    [](const auto& l, const auto& r) { return l.first < r.first; });
   std::vector<Complex> zeros;

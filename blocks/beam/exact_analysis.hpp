@@ -27,7 +27,9 @@ std::vector<double> flexible_frequencies(const BeamParameters& p, int count);
 // +-pairs: on the imaginary axis (sign changes of x G(j omega) times the
 // frequency function, which removes the poles) and on the real axis (sign
 // changes of s^2 G(s), where G has no pole but the rigid body's); G is a
-// real function of s^2 on both. Zeros off the axes are not searched for.
+// real function of s^2 on both. For the forced beam (a > 0), whose
+// deflection can vanish off the axes, also off_axis_zeros in the open
+// quadrant, each as four entries (s, conj s, -conj s, -s).
 std::vector<Complex> channel_zeros(const BeamParameters& p, Channel which, int count);
 
 // The residue of a channel in s^2 at the pole s^2 = -omega^2, that is

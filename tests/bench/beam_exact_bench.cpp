@@ -75,6 +75,17 @@ void BM_ZerosG1_20(benchmark::State& state) {
 }
 BENCHMARK(BM_ZerosG1_20)->Unit(benchmark::kMillisecond);
 
+// The beam forced at its tip: the deflection's zeros include the off-axis
+// ones, found by the argument principle on cells of the quadrant.
+void BM_ZerosForcedDeflection20(benchmark::State& state) {
+  ExactAnalysis a(0, {1, 2, 3});
+  BeamParameters forced = kBeam;
+  forced.a = forced.L;
+  a.set(forced);
+  for (auto _ : state) benchmark::DoNotOptimize(a.zeros(1, 0, 20));
+}
+BENCHMARK(BM_ZerosForcedDeflection20)->Unit(benchmark::kMillisecond);
+
 void BM_PolesAndZeros20(benchmark::State& state) {
   const ExactAnalysis a = analysis();
   for (auto _ : state) {

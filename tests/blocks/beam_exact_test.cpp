@@ -216,14 +216,29 @@ double winding(const BeamParameters& p, Channel c, double lo, double hi) {
 TEST(BeamExact, TheAxesHoldEveryZeroOfTheTorquedBeam) {
   // G is analytic off the imaginary axis, so a zero winding of each channel
   // around the quadrant's square means no zero there: the axes, where
-  // channel_zeros looks, hold them all (up to |s| ~ 3000 here).
+  // channel_zeros looks first, hold them all (up to |s| ~ 3000 here).
   for (int c = 0; c < 3; ++c)
     EXPECT_NEAR(winding(kLoaded, static_cast<Channel>(c), 5, 3000), 0, 1e-6) << "channel " << c;
   // Not so the beam forced at its tip: its deflection has a zero off the
-  // axes (one of four, +-sigma +-j omega), which channel_zeros does not find.
+  // axes (one of four, +-sigma +-j omega), which channel_zeros finds too.
   BeamParameters tip = kLoaded;
   tip.a = tip.L;
   EXPECT_NEAR(winding(tip, Channel::Deflection, 5, 3000), 1, 1e-6);
+  int off_axis = 0;
+  for (C z : channel_zeros(tip, Channel::Deflection, 40)) {
+    if (z.real() == 0 || z.imag() == 0) continue;
+    ++off_axis;
+    EXPECT_NEAR(std::abs(z.real()), 192.81, 0.01);
+    EXPECT_NEAR(std::abs(z.imag()), 1304.20, 0.01);
+    // Section 4.3's model, forced by virtual work, nearly vanishes there too.
+    const ModalModel mm = modal_model(tip, 64);
+    auto modal = [&](C s) {
+      const Eigen::MatrixXcd Z = s * s * mm.mass.cast<C>() + mm.stiffness.cast<C>();
+      return std::abs((mm.outputs.row(1).cast<C>() * Z.partialPivLu().solve(mm.input.cast<C>()))(0));
+    };
+    EXPECT_LT(modal(z), 1e-3 * modal(z * 1.01));
+  }
+  EXPECT_EQ(off_axis, 4);
 }
 
 TEST(BeamExact, ModalExpansionConvergesToG) {
