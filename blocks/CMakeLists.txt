@@ -9,6 +9,7 @@ clyde_room(clyde_blocks_arm blocks/arm
 clyde_room(clyde_blocks blocks
   SOURCES arm_block.cpp mq3_block.cpp spring_beam.cpp import_block.cpp registry.cpp
   PUBLIC clyde_blocks_arm clyde_system)
+add_subdirectory(beam)
 
 # update_block_tables docs/blocks.md: regenerates the doc's block tables from
 # the declarations (build/update_block_tables, beside build/clyde).

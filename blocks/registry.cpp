@@ -1,6 +1,8 @@
 #include "blocks/registry.hpp"
 
 #include "blocks/arm_block.hpp"
+#include "blocks/beam/beam_ritz.hpp"
+#include "blocks/beam/beam_springs.hpp"
 #include "blocks/import_block.hpp"
 #include "blocks/mq3_block.hpp"
 #include "blocks/spring_beam.hpp"
@@ -24,6 +26,8 @@ void register_all() {
        .make = &SpringBeamBlock::make,
        .arguments = "[n] [a]: n parts, an integer >= 1 and <= 4096 (default 2); a (or 4-38a) for "
                     "k = n E I/L (eq. 4-38a) instead of k = (n+1) E I/L (eq. 4-38)"});
+  interp::register_block(beam_ritz_type());
+  interp::register_block(beam_springs_type());
   interp::register_block(
       {.name = "import",
        .summary = "measured data from a CSV file: one output a column, interpolated in time",

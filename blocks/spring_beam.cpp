@@ -21,60 +21,6 @@ constexpr double kE = 200e9, kI = 0.01 * 0.01 * 0.01 * 0.02 / 12, kRho = 1.56, k
 
 }  // namespace
 
-double spring_stiffness(int n, double E, double I, double L, SpringRule rule) {
-  const double parts = rule == SpringRule::Eq4_38 ? n + 1 : n;
-  return parts * E * I / L;  // eq. 4-38 / 4-38a
-}
-
-arm::Chain spring_beam_chain(int n, double E, double I, double rho, double L, double g,
-                             SpringRule rule, double eta) {
-  arm::Chain c;
-  const double l = L / n, m = rho * l, k = spring_stiffness(n, E, I, L, rule);
-  for (int i = 0; i < n; ++i) {
-    arm::Link link;
-    link.a = l;  // planar: frame i at the far end of part i, x along it
-    link.mass = m;
-    link.com = {-l / 2, 0, 0};
-    link.inertia = Eigen::Vector3d(0, m * l * l / 12, m * l * l / 12).asDiagonal();
-    link.spring = k;
-    link.damper = eta * k;  // Kelvin-Voigt: the material's stress E (strain + eta strain rate)
-    c.links.push_back(link);
-  }
-  c.gravity = {0, -g, 0};
-  return c;
-}
-
-StraightPose linearise(const arm::Chain& chain) {
-  const int n = chain.joints();
-  arm::Workspace ws(chain);
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
-  StraightPose p{Eigen::MatrixXd(n, n), Eigen::MatrixXd::Zero(n, n), Eigen::MatrixXd::Zero(n, n)};
-  arm::mass_matrix(chain, ws, zero, p.mass);
-  // Gravity's gradient by central differences (a small correction: the
-  // springs dominate).
-  Eigen::VectorXd up(n), down(n);
-  const double h = 1e-6;
-  for (int j = 0; j < n; ++j) {
-    Eigen::VectorXd q = zero;
-    q(j) = h;
-    arm::gravity_torque(chain, ws, q, up);
-    q(j) = -h;
-    arm::gravity_torque(chain, ws, q, down);
-    p.stiffness.col(j) = (up - down) / (2 * h);
-    const arm::Link& link = chain.links[static_cast<size_t>(j)];
-    p.stiffness(j, j) += link.spring;
-    p.damping(j, j) = link.friction + link.damper;
-  }
-  p.stiffness = 0.5 * (p.stiffness + p.stiffness.transpose());
-  return p;
-}
-
-double first_eigenfrequency(const arm::Chain& chain) {
-  const StraightPose p = linearise(chain);
-  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> modes(p.stiffness, p.mass);
-  return std::sqrt(modes.eigenvalues()(0));
-}
-
 SpringBeamBlock::SpringBeamBlock(int n, SpringRule rule)
     : ArmBlock(spring_beam_chain(n, kE, kI, kRho, kL, kGravity, rule, 0), false, false),
       n_(n),
