@@ -38,9 +38,11 @@ Eigen::VectorXd clamped_frequencies(const RitzModel& model) {
   return modes.eigenvalues().cwiseMax(0).cwiseSqrt();
 }
 
+// The 2-norm condition number; infinite when rounding has made D
+// indefinite (a smallest eigenvalue <= 0).
 double condition(const Eigen::MatrixXd& d) {
   const Eigen::VectorXd e = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(d).eigenvalues();
-  return e(e.size() - 1) / e(0);
+  return e(0) > 0 ? e(e.size() - 1) / e(0) : INFINITY;
 }
 
 Eigen::VectorXd random_state(int n, std::mt19937& rng, double scale) {
@@ -177,6 +179,109 @@ TEST(BeamRitz, ClampedFreeFrequenciesAsTheHubInertiaGrows) {
   heavy.I0 = 1e6 * clamp.rho * clamp.L * clamp.L * clamp.L / 3;
   const Eigen::VectorXd free = frequencies(RitzModel(6, heavy)), held = clamped_frequencies(RitzModel(6, heavy));
   for (int k = 0; k < 5; ++k) EXPECT_NEAR(free(k) / held(k), 1, 2e-6) << k;
+}
+
+TEST(BeamRitz, ConditionOfDGrowsAbout35FoldAnOrder) {
+  // D's flexible block is nu_(k+l): for L = 1 and no tip mass the Hilbert
+  // matrix 1/(k+l+1). The scaled basis (x/L)^k takes the powers of L out;
+  // in the thesis's x^k the entries also span L^4 .. L^(2n), which from
+  // n = 4 on costs a factor growing with n (3 to 30 for the 0.727 m beam of
+  // section 4.6; for L = 5 m, 3.5 at n = 4 and indefinite D from n = 9).
+  auto raw = [](const RitzModel& model) {
+    // D in beta_k = q_k / L^k: T D T with T = diag(1, L^2, ..., L^n).
+    const int n = model.coordinates();
+    Eigen::VectorXd t(n);
+    t(0) = 1;
+    for (int k = 2; k <= n; ++k) t(k - 1) = std::pow(model.beam().L, k);
+    return condition(t.asDiagonal() * model.mass_matrix(Eigen::VectorXd::Zero(n)) * t.asDiagonal());
+  };
+  double previous = 1;
+  for (int n = 2; n <= 10; ++n) {
+    const RitzModel unit(n, {.EI = 50, .rho = 1, .L = 1});
+    const RitzModel lab(n, {.EI = 842.285, .rho = 2.45, .L = 0.727});  // section 4.6's beam
+    const RitzModel long_arm(n, {.EI = 50, .rho = 1, .L = 5});
+    const double c = condition(unit.mass_matrix(Eigen::VectorXd::Zero(n)));
+    std::printf("  n = %2d  cond D: L = 1 %9.3g;  L = 0.727 %9.3g, x^k %9.3g;  L = 5 %9.3g, x^k %9.3g\n",
+                n, c, condition(lab.mass_matrix(Eigen::VectorXd::Zero(n))), raw(lab),
+                condition(long_arm.mass_matrix(Eigen::VectorXd::Zero(n))), raw(long_arm));
+    if (n > 3) {
+      EXPECT_GT(c / previous, 25) << n;
+      EXPECT_LT(c / previous, 45) << n;
+    }
+    if (n >= 4) {
+      EXPECT_LT(condition(lab.mass_matrix(Eigen::VectorXd::Zero(n))), raw(lab)) << n;
+      EXPECT_LT(condition(long_arm.mass_matrix(Eigen::VectorXd::Zero(n))), raw(long_arm)) << n;
+    }
+    previous = c;
+  }
+  EXPECT_LT(previous, 1e15) << "n = 10, the highest order the block takes, stays below 1/epsilon";
+}
+
+TEST(BeamRitz, StaticSagUnderGravityIsTheCantilevers) {
+  // Held at theta = 0 (horizontal), C's q rows vanish: K q = -g c. The exact
+  // sag, y(L) = -rho g L^4/(8 EI) - m g L^3/(3 EI) at the tip, is a quartic
+  // in x, reached from n = 4 on. The tip's is exact from n = 3: the Ritz
+  // curvature is the moment's projection on the polynomials of degree n - 2,
+  // and the tip deflection is the moment's product with L - x (the unit
+  // load's), which those hold from n = 3. n = 2 is 31 % short.
+  const RitzBeam b{.EI = 50, .rho = 1.3, .L = 0.9, .I0 = 0, .m = 0.2, .g = 9.81};
+  const double exact = -b.rho * b.g * std::pow(b.L, 4) / (8 * b.EI) - b.m * b.g * std::pow(b.L, 3) / (3 * b.EI);
+  auto sag = [&](double x) {  // the exact deflection at x
+    return -b.rho * b.g * x * x * (6 * b.L * b.L - 4 * b.L * x + x * x) / (24 * b.EI) -
+           b.m * b.g * x * x * (3 * b.L - x) / (6 * b.EI);
+  };
+  EXPECT_DOUBLE_EQ(sag(b.L), exact);
+  for (int n = 2; n <= 10; ++n) {
+    const RitzModel model(n, b);
+    Eigen::VectorXd z = Eigen::VectorXd::Zero(n);
+    const Eigen::VectorXd c = model.static_terms(z).tail(n - 1);  // g c at q = 0
+    z.tail(n - 1) = model.stiffness().ldlt().solve(-c);
+    const double y = RitzModel::tip_deflection(z), error = (y - exact) / exact;
+    double middle = 0;  // y(L/2) = sum q_k / 2^k
+    for (int k = 2; k <= n; ++k) middle += z(k - 1) / std::pow(2, k);
+    const double middle_error = (middle - sag(b.L / 2)) / sag(b.L / 2);
+    std::printf("  n = %2d  y(L) = %.12g m (exact %.12g, error %9.2e), y(L/2) error %9.2e\n", n, y,
+                exact, error, middle_error);
+    EXPECT_LT(std::abs(model.static_terms(z).tail(n - 1).norm()), 1e-12);
+    if (n >= 3) EXPECT_NEAR(error, 0, 1e-9) << n;
+    else EXPECT_NEAR(error, -0.307, 0.001) << n;
+    if (n >= 4) EXPECT_NEAR(middle_error, 0, 1e-9) << n;
+    else EXPECT_GT(std::abs(middle_error), 1e-3) << n;
+  }
+}
+
+TEST(BeamRitz, BlockOrdersAndDeclarations) {
+  for (int n : {2, 6, 10}) {
+    std::string error;
+    const std::unique_ptr<interp::Block> b = BeamRitzBlock::make({std::to_string(n)}, error);
+    ASSERT_TRUE(b) << error;
+    EXPECT_TRUE(interp::declaration_problems(*b).empty()) << n;
+    EXPECT_EQ(b->variables().size(), static_cast<size_t>(4 * n + 1 + 2 + 6 + 2)) << "states, their derivatives, tau, outputs, parameters, auxiliaries";
+  }
+  for (const char* bad : {"1", "11", "6.5", "x"}) {
+    std::string error;
+    EXPECT_FALSE(BeamRitzBlock::make({bad}, error)) << bad;
+    EXPECT_FALSE(error.empty()) << bad;
+  }
+  std::string error;
+  EXPECT_FALSE(BeamRitzBlock::make({"6", "7"}, error));
+  EXPECT_EQ(error, "beam_ritz takes one argument, the order n");
+  BeamRitzBlock::make({"11"}, error);
+  EXPECT_EQ(error, "n must be an integer >= 2 and <= 10, not 11");
+}
+
+TEST(BeamRitz, OutputsAreTheTipsDeflectionAndAngle) {
+  std::string error;
+  test::BlockBench bench(BeamRitzBlock::make({"4"}, error));
+  bench.at("L") = 2;
+  ASSERT_EQ(bench.start(), "");
+  bench.at("theta") = 0.3;
+  bench.at("q2") = 0.01;
+  bench.at("q3") = 0.02;
+  bench.at("q4") = -0.005;
+  bench.evaluate_all();
+  EXPECT_DOUBLE_EQ(bench.at("ytip"), 0.025);
+  EXPECT_DOUBLE_EQ(bench.at("thetatip"), 0.3 + 0.025 / 2);
 }
 
 }  // namespace
