@@ -123,16 +123,17 @@ bool is_confined(std::string_view line) {
   return false;
 }
 
-// The spring beam's set-up factors dense matrices of its mode count
-// (O(n^3): `syst springbeam(4096)` takes 9 s in Release, far more under
-// the sanitizers) and is not interruptible, as a load is not; lines that
-// could ask for more than kMaxBeamModes modes, or for a count through `$`,
-// are skipped so that inputs stay quick.
+// The spring beams' set-up (springbeam, beam_springs) factors dense
+// matrices of their mode count (O(n^3): `syst springbeam(4096)` takes 9 s
+// in Release, far more under the sanitizers) and is not interruptible, as
+// a load is not; lines that could ask for more than kMaxBeamModes modes,
+// or for a count through `$`, are skipped so that inputs stay quick.
 constexpr unsigned long kMaxBeamModes = 256;
 
 bool is_quick(std::string_view line) {
   const std::string l = ast::lower(std::string(line));
-  if (l.find("springbeam") == std::string::npos) return true;
+  if (l.find("springbeam") == std::string::npos && l.find("beam_springs") == std::string::npos)
+    return true;
   if (l.find('$') != std::string::npos) return false;
   // The block reads its count with strtod: "2e3" and "0x1000" count too.
   for (size_t i = 0; i < l.size(); ++i)
