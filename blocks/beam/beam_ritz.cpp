@@ -1,5 +1,6 @@
 #include "blocks/beam/beam_ritz.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "blocks/beam/block_arguments.hpp"
