@@ -4,12 +4,19 @@ clyde_room(clyde_blocks_arm blocks/arm
   SOURCES arm/chain.cpp arm/dynamics.cpp arm/dh_table.cpp arm/thesis.cpp
   PUBLIC Eigen3::Eigen PRIVATE clyde_text)
 
+# clyde_blocks_beam: thesis chapter 4's one-link flexible arm (beam_ritz,
+# beam_springs) and the spring chain that springbeam shares; sees the arm
+# room and the block interface.
+clyde_room(clyde_blocks_beam blocks/beam
+  SOURCES beam/block_arguments.cpp beam/spring_chain.cpp beam/ritz_model.cpp beam/beam_ritz.cpp
+          beam/beam_springs.cpp
+  PUBLIC clyde_blocks_arm clyde_system)
+
 # clyde_blocks: the native blocks (arm, mq3, springbeam, import) and their
 # registration; they see only the interpreter's block interface.
 clyde_room(clyde_blocks blocks
   SOURCES arm_block.cpp mq3_block.cpp spring_beam.cpp import_block.cpp registry.cpp
-  PUBLIC clyde_blocks_arm clyde_system)
-add_subdirectory(beam)
+  PUBLIC clyde_blocks_arm clyde_blocks_beam clyde_system)
 
 # update_block_tables docs/blocks.md: regenerates the doc's block tables from
 # the declarations (build/update_block_tables, beside build/clyde).
