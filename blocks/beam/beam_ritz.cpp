@@ -100,7 +100,7 @@ std::unique_ptr<interp::Block> BeamRitzBlock::make(const std::vector<std::string
     error = "beam_ritz takes one argument, the order n";
     return nullptr;
   }
-  if (!args.empty() && !beam::read_count(args[0], "n", kOrders, n, error)) return nullptr;
+  if (!args.empty() && !beam::read_count(args[0], "n", kOrders, "the order n", n, error)) return nullptr;
   return std::make_unique<BeamRitzBlock>(n);
 }
 

@@ -139,7 +139,9 @@ std::unique_ptr<interp::Block> BeamSpringsBlock::make(const std::vector<std::str
     } else if (counted) {
       error = "expected 'a' (eq. 4-38a), '4-38' or 'k' after the number of springs, not '" + a + "'";
       return nullptr;
-    } else if (!beam::read_count(a, "n", kParts, n, error)) {
+    } else if (!beam::read_count(a, "n", kParts,
+                                       "the number of springs n, 'a' (eq. 4-38a), '4-38' or 'k'", n,
+                                       error)) {
       return nullptr;
     } else {
       counted = true;

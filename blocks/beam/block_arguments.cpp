@@ -7,11 +7,11 @@
 namespace clyde::blocks::beam {
 
 bool read_count(const std::string& text, std::string_view name, const interp::Range& range,
-                int& value, std::string& error) {
+                std::string_view expected, int& value, std::string& error) {
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
   if (text.empty() || *end) {
-    error = "expected " + std::string(name) + ", a number, not '" + text + "'";
+    error = "expected " + std::string(expected) + ", not '" + text + "'";
     return false;
   }
   if (auto problem = interp::check_range(name, range, v)) {

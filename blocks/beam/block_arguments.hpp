@@ -11,8 +11,9 @@
 namespace clyde::blocks::beam {
 
 // Reads `text` as `name`, a number within `range`, into `value`; false with
-// `error` set when it is no number or out of range.
+// `error` set when it is out of range, or no number ("expected EXPECTED,
+// not 'TEXT'", EXPECTED saying what the block takes there).
 bool read_count(const std::string& text, std::string_view name, const interp::Range& range,
-                int& value, std::string& error);
+                std::string_view expected, int& value, std::string& error);
 
 }  // namespace clyde::blocks::beam

@@ -266,6 +266,8 @@ TEST(BeamRitz, BlockOrdersAndDeclarations) {
   std::string error;
   EXPECT_FALSE(BeamRitzBlock::make({"6", "7"}, error));
   EXPECT_EQ(error, "beam_ritz takes one argument, the order n");
+  BeamRitzBlock::make({"six"}, error);
+  EXPECT_EQ(error, "expected the order n, not 'six'");
   BeamRitzBlock::make({"11"}, error);
   EXPECT_EQ(error, "n must be an integer >= 2 and <= 10, not 11");
 }

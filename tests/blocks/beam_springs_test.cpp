@@ -209,6 +209,7 @@ TEST(BeamSprings, ArgumentsAndDeclarations) {
   EXPECT_EQ(error, "n must be an integer >= 1 and <= 4096, not 0");
   EXPECT_FALSE(BeamSpringsBlock::make({"8", "9"}, error));
   EXPECT_FALSE(BeamSpringsBlock::make({"b"}, error));
+  EXPECT_EQ(error, "expected the number of springs n, 'a' (eq. 4-38a), '4-38' or 'k', not 'b'");
   // The hub must have inertia: the first spring joins it to the beam.
   test::BlockBench bench(make({"4"}));
   bench.at("I0") = 0;
