@@ -5,13 +5,16 @@ clyde_room(clyde_blocks_arm blocks/arm
   PUBLIC Eigen3::Eigen PRIVATE clyde_text)
 
 # clyde_blocks_beam: thesis chapter 4's one-link flexible arm (beam_exact,
-# beam_modal) and the beam math they share; sees only the block interface
-# and the number formatter.
+# beam_modal, beam_ritz, beam_springs), the beam math they share and the
+# spring chain that springbeam shares; sees the arm room, the block
+# interface and the number formatter.
 clyde_room(clyde_blocks_beam blocks/beam
-  SOURCES beam/frequency_equations.cpp beam/cantilever_modes.cpp beam/exact_response.cpp
-          beam/exact_analysis.cpp beam/off_axis_zeros.cpp beam/beam_block_base.cpp beam/beam_exact_block.cpp
-          beam/beam_modal_block.cpp
-  PUBLIC Eigen3::Eigen Boost::headers clyde_system PRIVATE clyde_text)
+  SOURCES beam/block_arguments.cpp beam/spring_chain.cpp beam/ritz_model.cpp beam/beam_ritz.cpp
+          beam/beam_springs.cpp
+          beam/frequency_equations.cpp beam/cantilever_modes.cpp beam/exact_response.cpp
+          beam/exact_analysis.cpp beam/off_axis_zeros.cpp beam/beam_block_base.cpp
+          beam/beam_exact_block.cpp beam/beam_modal_block.cpp
+  PUBLIC clyde_blocks_arm clyde_system Eigen3::Eigen Boost::headers PRIVATE clyde_text)
 
 # clyde_blocks: the native blocks (arm, mq3, springbeam, import) and their
 # registration; they see only the interpreter's block interface.

@@ -1,7 +1,6 @@
 #include "blocks/beam/beam_block_base.hpp"
 
-#include <cstdlib>
-
+#include "blocks/beam/block_arguments.hpp"
 #include "interpreter/system/parameter_range.hpp"
 #include "interpreter/text/number_format.hpp"
 
@@ -22,9 +21,11 @@ LinearBeamBlock::LinearBeamBlock() {
                                  "(Fig. 4.23)"});
   tau_ = declare_input({.name = "tau", .unit = "N m", .value = 0,
                         .doc = "hub torque (with a > 0: the force's moment F a about the hinge)"});
-  outputs_.push_back(declare_output({.name = "theta", .unit = "rad", .doc = "hub angle",
-                                     .depends_on = interp::no_inputs()}));
-  outputs_.push_back(declare_output({.name = "yL", .unit = "m",
+  // theta comes first: an output of beam_exact, a state of beam_modal
+  // (their constructors declare it); then y(L) and the tip angle, named as
+  // beam_ritz and beam_springs name them.
+  outputs_.push_back(-1);
+  outputs_.push_back(declare_output({.name = "ytip", .unit = "m",
                                      .doc = "tip deflection y(L), from the hub's rotating axis",
                                      .depends_on = interp::no_inputs()}));
   outputs_.push_back(declare_output({.name = "thetatip", .unit = "rad",
@@ -33,10 +34,13 @@ LinearBeamBlock::LinearBeamBlock() {
 }
 
 void LinearBeamBlock::finish() {
+  std::vector<int> written;
+  for (int v : outputs_)
+    if (variables()[static_cast<size_t>(v)].kind == interp::BlockVarKind::Output) written.push_back(v);
   // At rest until the first start() sets the realisation.
   const Eigen::Index n = static_cast<Eigen::Index>(states_.size());
   set_realisation(Eigen::MatrixXd::Zero(n, n), Eigen::VectorXd::Zero(n), Eigen::MatrixXd::Zero(3, n));
-  output_unit_ = declare_unit(outputs_);
+  output_unit_ = declare_unit(written);
   std::vector<int> derivatives;
   for (int s : states_) derivatives.push_back(derivative_of(s));
   declare_unit(derivatives);
@@ -63,7 +67,10 @@ void LinearBeamBlock::evaluate(int unit, interp::BlockValues& v) {
   for (size_t i = 0; i < states_.size(); ++i) x_(static_cast<Eigen::Index>(i)) = v.get(states_[i]);
   if (unit == output_unit_) {
     const Eigen::Vector3d out = C_ * x_;
-    for (int i = 0; i < 3; ++i) v.set(outputs_[static_cast<size_t>(i)], out(i));
+    for (int i = 0; i < 3; ++i)
+      if (variables()[static_cast<size_t>(outputs_[static_cast<size_t>(i)])].kind ==
+          interp::BlockVarKind::Output)
+        v.set(outputs_[static_cast<size_t>(i)], out(i));
     return;
   }
   y_.noalias() = A_ * x_;
@@ -79,19 +86,7 @@ bool parse_modes(const std::vector<std::string>& args, int fallback, int& modes,
     error = "expected one argument, the number of modes";
     return false;
   }
-  if (args.empty()) return true;
-  char* end = nullptr;
-  const double v = std::strtod(args[0].c_str(), &end);
-  if (args[0].empty() || *end) {
-    error = "expected the number of modes, not '" + args[0] + "'";
-    return false;
-  }
-  if (auto problem = interp::check_range("N", kModes, v)) {
-    error = *problem;
-    return false;
-  }
-  modes = static_cast<int>(v);
-  return true;
+  return args.empty() || read_count(args[0], "N", kModes, "the number of modes", modes, error);
 }
 
 }  // namespace clyde::blocks::beam

@@ -18,8 +18,9 @@ class LinearBeamBlock : public interp::Block {
   void evaluate(int unit, interp::BlockValues& values) override;
 
  protected:
-  // Declares the parameters, tau and the outputs; then the derived class
-  // declares its states (in the order of A's columns) and calls finish().
+  // Declares the parameters, tau and the outputs ytip and thetatip; the
+  // derived class then declares theta (outputs_[0], an output or a state),
+  // its states (in the order of A's columns) and calls finish().
   LinearBeamBlock();
   void finish();
   // The parameters as set, or why they make no beam (a beyond the tip).
@@ -27,7 +28,7 @@ class LinearBeamBlock : public interp::Block {
   void set_realisation(Eigen::MatrixXd A, Eigen::VectorXd B, Eigen::MatrixXd C);
 
   int tau_ = -1;
-  std::vector<int> outputs_, states_;
+  std::vector<int> outputs_, states_;  // outputs_: theta, ytip, thetatip (C's rows)
 
  private:
   int ei_, rho_, l_, i0_, m_, a_;

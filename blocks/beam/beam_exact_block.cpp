@@ -2,7 +2,9 @@
 
 namespace clyde::blocks::beam {
 
-BeamExactBlock::BeamExactBlock(int modes) : modes_(modes), analysis_(tau_, outputs_) {
+BeamExactBlock::BeamExactBlock(int modes) : modes_(modes), analysis_(-1, {}) {
+  outputs_[0] = declare_output({.name = "theta", .unit = "rad", .doc = "hub angle",
+                                .depends_on = interp::no_inputs()});
   states_.push_back(declare_state({.name = "q0", .unit = "rad", .doc = "the rigid body's angle",
                                    .derivative = "dq0", .output = false}));
   states_.push_back(declare_state({.name = "qd0", .unit = "rad/s", .doc = "the rigid body's rate",
@@ -16,6 +18,7 @@ BeamExactBlock::BeamExactBlock(int modes) : modes_(modes), analysis_(tau_, outpu
                                      .output = false}));
   }
   finish();
+  analysis_ = ExactAnalysis(tau_, outputs_);
 }
 
 std::string BeamExactBlock::on_start(interp::BlockValues& values) {

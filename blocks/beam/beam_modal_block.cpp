@@ -8,14 +8,15 @@ namespace clyde::blocks::beam {
 
 BeamModalBlock::BeamModalBlock(int modes) : modes_(modes) {
   // Positions first, then rates: (theta, q1..qN, theta', q1'..qN').
-  states_.push_back(declare_state({.name = "th", .unit = "rad", .doc = "hub angle (the output theta)",
-                                   .derivative = "dth", .output = false}));
+  outputs_[0] = declare_state({.name = "theta", .unit = "rad", .doc = "hub angle",
+                               .derivative = "dtheta"});
+  states_.push_back(outputs_[0]);
   for (int k = 1; k <= modes; ++k)
     states_.push_back(declare_state({.name = "q" + std::to_string(k),
                                      .doc = "principal coordinate of cantilever mode k (eq. 4-21)",
                                      .derivative = "dq" + std::to_string(k), .output = false}));
-  states_.push_back(declare_state({.name = "thd", .unit = "rad/s", .doc = "hub rate",
-                                   .derivative = "dthd", .output = false}));
+  states_.push_back(declare_state({.name = "thetad", .unit = "rad/s", .doc = "hub angular velocity",
+                                   .derivative = "dthetad", .output = false}));
   for (int k = 1; k <= modes; ++k)
     states_.push_back(declare_state({.name = "qd" + std::to_string(k), .unit = "1/s",
                                      .doc = "rate of principal coordinate k",

@@ -79,7 +79,7 @@ TEST(BeamBlocks, TheExactBlocksAnalyticAnswerNamesItsVariables) {
   const interp::AnalyticResponse* a = b.block->analytic();
   ASSERT_NE(a, nullptr);
   ASSERT_EQ(a->inputs(), std::vector<int>{b.block->find("tau")});
-  ASSERT_EQ(a->outputs(), (std::vector<int>{b.block->find("theta"), b.block->find("yL"),
+  ASSERT_EQ(a->outputs(), (std::vector<int>{b.block->find("theta"), b.block->find("ytip"),
                                             b.block->find("thetatip")}));
   EXPECT_EQ(a->modal_realisation(4).A.rows(), 10);
   EXPECT_EQ(a->poles(3).size(), 3u);
@@ -109,7 +109,7 @@ TEST(BeamBlocks, TheRightHandSideIsTheAnnouncedStateSpace) {
     EXPECT_DOUBLE_EQ(b.slots[static_cast<size_t>(vars[static_cast<size_t>(states[i])].paired)],
                      dx(static_cast<Eigen::Index>(i)));
   EXPECT_DOUBLE_EQ(b.at("theta"), y(0));
-  EXPECT_DOUBLE_EQ(b.at("yL"), y(1));
+  EXPECT_DOUBLE_EQ(b.at("ytip"), y(1));
   EXPECT_DOUBLE_EQ(b.at("thetatip"), y(2));
 }
 
@@ -119,7 +119,7 @@ TEST(BeamBlocks, TheModalBlockAccelerates) {
   ASSERT_EQ(b.block->start(b.values), "");
   b.at("tau") = 1;
   b.evaluate_all();
-  EXPECT_GT(b.slots[static_cast<size_t>(b.block->variables()[static_cast<size_t>(b.block->find("thd"))].paired)], 3);
+  EXPECT_GT(b.slots[static_cast<size_t>(b.block->variables()[static_cast<size_t>(b.block->find("thetad"))].paired)], 3);
   EXPECT_EQ(b.at("theta"), 0);
 }
 
