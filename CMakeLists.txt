@@ -45,6 +45,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 # serial solvers, so the libraries are found directly.
 find_path(SUNDIALS_INCLUDE_DIR cvode/cvode.h REQUIRED)
 set(sundials_components cvode arkode nvecserial sunmatrixdense sunlinsoldense
+    sunmatrixband sunlinsolband
     sunnonlinsolnewton sunnonlinsolfixedpoint)
 foreach(c IN LISTS sundials_components)
   find_library(SUNDIALS_${c}_LIBRARY sundials_${c} REQUIRED)

@@ -18,6 +18,7 @@ static_assert(op_info(Op::SinCos).kind == OpKind::Special &&
 template <bool Update>
 inline void execute(const Tape& tape, double* s, const double* modes_in, double* modes_out,
                     const double* forced) {
+  CLYDE_OPS_USING;
   for (const Instr& in : tape.code) {
     const double a = s[in.a];
     // References, so that an operand an operation does not read is not loaded.

@@ -15,6 +15,11 @@
 //   functions that watch for the switch (compile/tape.cpp mode_roots).
 //
 // The helpers the expressions use (truth, sign_of, mod_of) are in ops.hpp.
+// The expressions call functions unqualified (`sin(a)`, not `std::sin(a)`)
+// and the helpers are templates, so that the same rows evaluate doubles
+// (with `using std::sin` and the others in scope, CLYDE_OPS_USING) and the
+// dual numbers of automatic differentiation (ops/dual.hpp, found by
+// argument-dependent lookup): no second table of derivative formulas.
 #pragma once
 
 #define CLYDE_OPS(PLAIN, SPECIAL, LOCKED)                                   \
@@ -25,30 +30,30 @@
   PLAIN(Mul, "mul", 2, a * b)                                               \
   PLAIN(Div, "div", 2, a / b)                                               \
   PLAIN(Neg, "neg", 1, -a)                                                  \
-  PLAIN(Pow, "pow", 2, std::pow(a, b))                                      \
+  PLAIN(Pow, "pow", 2, pow(a, b))                                      \
   PLAIN(Square, "square", 1, a * a)                                         \
   PLAIN(Cube, "cube", 1, a * a * a)                                         \
   /* functions of one argument */                                           \
-  PLAIN(Sin, "sin", 1, std::sin(a))                                         \
-  PLAIN(Cos, "cos", 1, std::cos(a))                                         \
-  PLAIN(Tan, "tan", 1, std::tan(a))                                         \
-  PLAIN(Asin, "asin", 1, std::asin(a))                                      \
-  PLAIN(Acos, "acos", 1, std::acos(a))                                      \
-  PLAIN(Atan, "atan", 1, std::atan(a))                                      \
-  PLAIN(Sinh, "sinh", 1, std::sinh(a))                                      \
-  PLAIN(Cosh, "cosh", 1, std::cosh(a))                                      \
-  PLAIN(Tanh, "tanh", 1, std::tanh(a))                                      \
-  PLAIN(Exp, "exp", 1, std::exp(a))                                         \
-  PLAIN(Log, "log", 1, std::log(a))                                         \
-  PLAIN(Log10, "log10", 1, std::log10(a))                                   \
-  PLAIN(Sqrt, "sqrt", 1, std::sqrt(a))                                      \
-  PLAIN(Abs, "abs", 1, std::fabs(a))                                        \
+  PLAIN(Sin, "sin", 1, sin(a))                                         \
+  PLAIN(Cos, "cos", 1, cos(a))                                         \
+  PLAIN(Tan, "tan", 1, tan(a))                                         \
+  PLAIN(Asin, "asin", 1, asin(a))                                      \
+  PLAIN(Acos, "acos", 1, acos(a))                                      \
+  PLAIN(Atan, "atan", 1, atan(a))                                      \
+  PLAIN(Sinh, "sinh", 1, sinh(a))                                      \
+  PLAIN(Cosh, "cosh", 1, cosh(a))                                      \
+  PLAIN(Tanh, "tanh", 1, tanh(a))                                      \
+  PLAIN(Exp, "exp", 1, exp(a))                                         \
+  PLAIN(Log, "log", 1, log(a))                                         \
+  PLAIN(Log10, "log10", 1, log10(a))                                   \
+  PLAIN(Sqrt, "sqrt", 1, sqrt(a))                                      \
+  PLAIN(Abs, "abs", 1, fabs(a))                                        \
   PLAIN(Sign, "sign", 1, sign_of(a))                                        \
-  PLAIN(Floor, "floor", 1, std::floor(a))                                   \
+  PLAIN(Floor, "floor", 1, floor(a))                                   \
   /* functions of two arguments */                                          \
-  PLAIN(Atan2, "atan2", 2, std::atan2(a, b))                                \
-  PLAIN(Min, "min", 2, std::fmin(a, b))                                     \
-  PLAIN(Max, "max", 2, std::fmax(a, b))                                     \
+  PLAIN(Atan2, "atan2", 2, atan2(a, b))                                \
+  PLAIN(Min, "min", 2, fmin(a, b))                                     \
+  PLAIN(Max, "max", 2, fmax(a, b))                                     \
   PLAIN(Mod, "mod", 2, mod_of(a, b))                                        \
   /* relations and logic: 1 for true, 0 for false; any non-zero is true */  \
   PLAIN(Lt, "lt", 2, truth(a < b))                                          \
@@ -80,6 +85,13 @@
   LOCKED(SignM, "sign.m", 1, Sign, 1, sign_of(a), m != 0 ? m : sign_of(a))  \
   LOCKED(MinM, "min.m", 2, Min, 1, truth(a <= b), m != 0 ? a : b)           \
   LOCKED(MaxM, "max.m", 2, Max, 1, truth(a >= b), m != 0 ? a : b)           \
-  LOCKED(FloorM, "floor.m", 1, Floor, 2, std::floor(a), m)                  \
+  LOCKED(FloorM, "floor.m", 1, Floor, 2, floor(a), m)                  \
   /* run native block call c (Tape::calls) */                               \
   SPECIAL(Call, "call", 0)
+
+// The std functions the rows call, for a scope that evaluates doubles.
+#define CLYDE_OPS_USING                                                     \
+  using std::pow, std::sin, std::cos, std::tan, std::asin, std::acos,       \
+      std::atan, std::sinh, std::cosh, std::tanh, std::exp, std::log,       \
+      std::log10, std::sqrt, std::fabs, std::floor, std::atan2, std::fmin,  \
+      std::fmax

@@ -69,9 +69,17 @@ static_assert([] {
 
 std::string_view op_name(Op op);
 
-inline double sign_of(double x) { return x > 0 ? 1.0 : (x < 0 ? -1.0 : 0.0); }
+// Templates, so that the rows of op_table.hpp evaluate dual numbers too
+// (ops/dual.hpp): a sign is a plain number (its derivative is zero), a
+// modulus differentiates as a - b floor(a/b).
+template <typename T>
+double sign_of(const T& x) { return x > 0 ? 1.0 : (x < 0 ? -1.0 : 0.0); }
 // mod(a, b) = a - b floor(a/b): the result takes b's sign; mod(a, 0) = a.
-inline double mod_of(double a, double b) { return b == 0 ? a : a - b * std::floor(a / b); }
+template <typename T>
+T mod_of(const T& a, const T& b) {
+  using std::floor;
+  return b == 0 ? a : a - b * floor(a / b);
+}
 inline double truth(bool b) { return b ? 1.0 : 0.0; }
 
 // The plain (unlocked) value of an operation; NaN for the special ones.
@@ -79,6 +87,7 @@ inline double apply(Op op, double a, double b = 0, double c = 0) {
 #define CLYDE_OP_APPLY(Name, name, operands, value) \
   case Op::Name: return value;
 #define CLYDE_OP_NONE(...)
+  CLYDE_OPS_USING;
   switch (op_info(op).plain) {
     CLYDE_OPS(CLYDE_OP_APPLY, CLYDE_OP_NONE, CLYDE_OP_NONE)
     default: return std::nan("");

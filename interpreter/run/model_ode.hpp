@@ -1,6 +1,8 @@
 // A model as an ODE for the integrator: y' = f(t, y) evaluated by the
 // right-hand-side tape over a run's slots, with the locked modes' root
-// functions. Non-finite derivatives are reported as recoverable failures and
+// functions, and df/dy by automatic differentiation of that tape (with
+// blocks' units differenced or differentiated by the block) for the
+// implicit solvers' Newton iterations. Non-finite derivatives are reported as recoverable failures and
 // the slots of that evaluation kept, so a failure can name what went bad.
 #pragma once
 
@@ -13,13 +15,14 @@
 #include "interpreter/solvers/integrator.hpp"
 #include "interpreter/compile/model.hpp"
 #include "interpreter/run/simulator.hpp"
+#include "interpreter/run/tape_jacobian.hpp"
 
 namespace clyde::interp {
 
 class ModelOde final : public OdeProblem {
  public:
   ModelOde(const Model& m, RunState& st, const std::atomic<bool>* interrupt = nullptr)
-      : m_(m), st_(st), interrupt_(interrupt) {}
+      : m_(m), st_(st), interrupt_(interrupt), engine_(m) {}
 
   // Puts time and continuous states into the slots.
   void load(double t, const double* y) {
@@ -54,7 +57,19 @@ class ModelOde final : public OdeProblem {
     return 0;
   }
 
+  JacobianOffer jacobian_offer() override {
+    if (!band_known_) {
+      band_ = rhs_band(m_);
+      band_known_ = true;
+    }
+    return {true, band_.lower, band_.upper};
+  }
+
+  int jacobian(double t, const double* y, const JacobianView& out) override;
+  std::string jacobian_method() const override;
+
   long calls = 0;
+  long jacobian_calls = 0;
   double bad_time = std::numeric_limits<double>::quiet_NaN();
   long bad_call = 0;  // the number of that evaluation (calls then)
   std::vector<double> bad_slots;  // the slots of the last non-finite evaluation
@@ -63,6 +78,15 @@ class ModelOde final : public OdeProblem {
   const Model& m_;
   RunState& st_;
   const std::atomic<bool>* interrupt_;
+  TapeJacobian engine_;
+  Band band_;
+  bool band_known_ = false;
+  // Seeds of the last layout asked for: one state per direction (dense),
+  // or Curtis-Powell-Reed groups (band).
+  int groups_for_ = -2;
+  std::vector<std::vector<uint32_t>> groups_;
+  Eigen::MatrixXd compressed_;
+  std::vector<int> differenced_blocks_;
 };
 
 // Writes every parameter's current value (set or default) into the slots.

@@ -1,10 +1,14 @@
 // CVODE behind the Integrator interface: creating and configuring the solver
-// (BDF or Adams, Newton with a dense DQ Jacobian factored by Eigen,
+// (BDF or Adams; Newton with the problem's own Jacobian where it offers one,
+// banded and factored by SUNDIALS' band solver where its band is narrow,
+// else dense and factored by Eigen, or with CVODE's difference quotients;
 // tolerances, roots) and the hooks the shared SundialsIntegrator logic calls.
 #include "interpreter/solvers/cvode_integrator.hpp"
 
 #include <cvode/cvode.h>
 #include <cvode/cvode_ls.h>
+#include <sunlinsol/sunlinsol_band.h>
+#include <sunmatrix/sunmatrix_band.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <cstdlib>
@@ -35,13 +39,28 @@ class CvodeIntegrator final : public sundials::SundialsIntegrator {
 
     // Newton iteration (CVODE's default nonlinear solver) needs a linear
     // solver; with no Jacobian function CVODE uses difference quotients.
-    jacobian_.reset(SUNDenseMatrix(n_states, n_states, ctx_.get()));
-    if (!jacobian_) throw std::runtime_error("cannot allocate the Jacobian");
-    linear_solver_.reset(sundials::make_eigen_dense_solver(n_states, ctx_.get()));
-    if (!linear_solver_)
-      throw std::runtime_error("cannot create the dense linear solver");
+    const JacobianOffer offer =
+        settings.problem_jacobian ? problem.jacobian_offer() : JacobianOffer{};
+    // Band storage and LU cost n (ml + mu + 1)(2 ml + mu + 1) against the
+    // dense n^3 / 3, and the Jacobian ml + mu + 1 directions against n: band
+    // is worth it once the band is well under half the matrix.
+    band_ = offer.available && 2 * (offer.lower + offer.upper + 1) <= n_states;
+    if (band_) {
+      lower_ = offer.lower;
+      upper_ = offer.upper;
+      jacobian_.reset(SUNBandMatrix(n_states, upper_, lower_, ctx_.get()));
+      if (!jacobian_) throw std::runtime_error("cannot allocate the Jacobian");
+      linear_solver_.reset(SUNLinSol_Band(y_.get(), jacobian_.get(), ctx_.get()));
+    } else {
+      jacobian_.reset(SUNDenseMatrix(n_states, n_states, ctx_.get()));
+      if (!jacobian_) throw std::runtime_error("cannot allocate the Jacobian");
+      linear_solver_.reset(sundials::make_eigen_dense_solver(n_states, ctx_.get()));
+    }
+    if (!linear_solver_) throw std::runtime_error("cannot create the linear solver");
     check_setup(CVodeSetLinearSolver(m, linear_solver_.get(), jacobian_.get()),
                 "CVodeSetLinearSolver");
+    own_jacobian_ = offer.available;
+    if (own_jacobian_) check_setup(CVodeSetJacFn(m, jacobian_callback), "CVodeSetJacFn");
 
     // SUNDIALS reads 0 as "the default, 500"; ours means no limit.
     long max_steps = settings.max_steps > 0 ? settings.max_steps : -1;
@@ -61,6 +80,15 @@ class CvodeIntegrator final : public sundials::SundialsIntegrator {
     CVodeGetCurrentTime(mem_.get(), &t);
     return t;
   }
+  std::string jacobian_kind() const override {
+    const std::string layout =
+        band_ ? "band (lower " + std::to_string(lower_) + ", upper " + std::to_string(upper_) + ")"
+              : "dense";
+    if (!own_jacobian_) return "difference quotients, " + layout;
+    const std::string how = problem_.jacobian_method();
+    return (how.empty() ? "the problem's own" : how) + ", " + layout;
+  }
+
   double current_step() const override {
     double h = 0;
     CVodeGetCurrentStep(mem_.get(), &h);
@@ -68,6 +96,26 @@ class CvodeIntegrator final : public sundials::SundialsIntegrator {
   }
 
  private:
+  // CVLsJacFn: the problem's df/dy into CVODE's (zeroed) matrix.
+  static int jacobian_callback(double t, N_Vector y, N_Vector /*fy*/, SUNMatrix J, void* self,
+                               N_Vector, N_Vector, N_Vector) {
+    auto* me = static_cast<CvodeIntegrator*>(self);
+    JacobianView view;
+    if (me->band_) {
+      // Column j's diagonal is at data + j ldim + smu (SM_COLUMN_B).
+      const long smu = SUNBandMatrix_StoredUpperBandwidth(J), ldim = SUNBandMatrix_LDim(J);
+      view = {SUNBandMatrix_Data(J), smu, ldim - 1, me->lower_, me->upper_};
+    } else {
+      view = {SUNDenseMatrix_Data(J), 0, SUNDenseMatrix_Rows(J), -1, -1};
+    }
+    SUNMatZero(J);
+    try {
+      return me->problem_.jacobian(t, N_VGetArrayPointer(y), view);
+    } catch (const std::exception&) {
+      return -1;
+    }
+  }
+
   // ReInit keeps the options, the linear solver and the root functions.
   int reinit(double t0) override { return CVodeReInit(mem_.get(), t0, y_.get()); }
   int set_stop_time(double tstop) override {
@@ -91,6 +139,7 @@ class CvodeIntegrator final : public sundials::SundialsIntegrator {
     CVodeGetNumErrTestFails(m, &c.error_test_failures);
     CVodeGetNumNonlinSolvConvFails(m, &c.nonlinear_failures);
     CVodeGetLastStep(m, &c.last_step);
+    CVodeGetNumJacEvals(m, &c.jacobian_evals);
     return c;
   }
 
@@ -104,6 +153,8 @@ class CvodeIntegrator final : public sundials::SundialsIntegrator {
 
   // Declared after the base's context and vector, so destroyed before them;
   // the solver memory goes first, then the linear solver it used.
+  bool band_ = false, own_jacobian_ = false;
+  int lower_ = 0, upper_ = 0;
   sundials::Matrix jacobian_;
   sundials::LinearSolver linear_solver_;
   sundials::SolverMem<CVodeFree> mem_;

@@ -29,6 +29,10 @@ struct SolverSettings {
   // (0: unlimited).
   double step = 0;
   long max_steps = 1000000;  // per call of advance()
+  // Implicit methods: the Newton matrix from the problem's own Jacobian
+  // where it offers one (OdeProblem::jacobian_offer), banded where its band
+  // is narrow; false: SUNDIALS' dense difference quotients (for comparison).
+  bool problem_jacobian = true;
 };
 
 struct SolverStats {
@@ -38,6 +42,28 @@ struct SolverStats {
   long nonlinear_failures = 0;   // Newton / fixed-point convergence failures
   long restarts = 0;             // start() calls after the first
   double last_step = 0;          // size of the last successful step
+  long jacobian_evals = 0;       // Newton Jacobians formed (implicit methods)
+  // How they were formed: "automatic differentiation of the tapes, dense",
+  // "difference quotients, dense", "" for explicit methods.
+  std::string jacobian;
+};
+
+// Where OdeProblem::jacobian writes df/dy: entry (i, j) is
+// data[offset + i + j * column_stride], for a dense column-major matrix or
+// SUNDIALS' band storage. A banded view (lower >= 0) holds only the entries
+// with -upper <= i - j <= lower; the others are known to be zero.
+struct JacobianView {
+  double* data = nullptr;
+  long offset = 0, column_stride = 0;
+  int lower = -1, upper = -1;  // half-bandwidths; -1: dense
+  double& operator()(int i, int j) const { return data[offset + i + j * column_stride]; }
+};
+
+// What a problem offers of df/dy: whether it computes it, and its
+// half-bandwidths (no entry is non-zero outside them).
+struct JacobianOffer {
+  bool available = false;
+  int lower = 0, upper = 0;
 };
 
 // What the integrator solves. Return 0 on success, > 0 for a recoverable
@@ -47,6 +73,13 @@ class OdeProblem {
   virtual ~OdeProblem() = default;
   virtual int rhs(double t, const double* y, double* ydot) = 0;
   virtual int roots(double t, const double* y, double* g) = 0;
+  // Optional: df/dy at (t, y) into `out`, zeroed by the caller (only the
+  // band's entries for a banded view); returns as rhs().
+  virtual JacobianOffer jacobian_offer() { return {}; }
+  virtual int jacobian(double /*t*/, const double* /*y*/, const JacobianView& /*out*/) { return -1; }
+  // How jacobian() computes, for the statistics: "automatic differentiation
+  // of the tapes".
+  virtual std::string jacobian_method() const { return ""; }
 };
 
 enum class StepStatus {

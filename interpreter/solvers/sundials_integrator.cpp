@@ -132,6 +132,7 @@ void SundialsIntegrator::start(double t0, const double* y0) {
     earlier_.rhs_evals += now.rhs_evals;
     earlier_.error_test_failures += now.error_test_failures;
     earlier_.nonlinear_failures += now.nonlinear_failures;
+    earlier_.jacobian_evals += now.jacobian_evals;
     if (now.steps > 0) earlier_.last_step = now.last_step;
     ++restarts_;
   }
@@ -323,6 +324,8 @@ SolverStats SundialsIntegrator::stats() const {
   s.rhs_evals = earlier_.rhs_evals + now.rhs_evals;
   s.error_test_failures = earlier_.error_test_failures + now.error_test_failures;
   s.nonlinear_failures = earlier_.nonlinear_failures + now.nonlinear_failures;
+  s.jacobian_evals = earlier_.jacobian_evals + now.jacobian_evals;
+  s.jacobian = jacobian_kind();
   s.restarts = restarts_;
   s.last_step = now.steps > 0 ? now.last_step : earlier_.last_step;
   return s;

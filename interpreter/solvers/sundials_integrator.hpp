@@ -83,6 +83,7 @@ class SundialsIntegrator : public Integrator {
     long error_test_failures = 0;
     long nonlinear_failures = 0;
     double last_step = 0;
+    long jacobian_evals = 0;
   };
 
   SundialsIntegrator(const SolverSettings& settings, OdeProblem& problem,
@@ -100,6 +101,8 @@ class SundialsIntegrator : public Integrator {
   virtual std::string flag_name(int flag) const = 0;
   // A solver's own wording for a flag, or "" for the shared one.
   virtual std::string wording(int /*flag*/) const { return ""; }
+  // How the Newton Jacobians are formed (SolverStats::jacobian).
+  virtual std::string jacobian_kind() const { return ""; }
 
   // A solver that cannot retry a step whose right-hand side failed
   // recoverably (ERKStep) says so here, and advance() retries for it with

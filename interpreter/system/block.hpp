@@ -12,6 +12,8 @@
 #include <string_view>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "interpreter/system/analytic_response.hpp"
 #include "interpreter/system/block_registry.hpp"
 #include "interpreter/system/block_variable.hpp"
@@ -62,6 +64,16 @@ class Block {
   // the parameters of its last start()); others return null and are
   // linearised like any system.
   virtual const AnalyticResponse* analytic() const { return nullptr; }
+
+  // A block that can differentiate unit `unit` itself (the Newton iterations
+  // of an implicit solver and linearisation use it) writes into `d`, zeroed
+  // by the caller, d(unit's writes, in order) / d(every variable, by index)
+  // at the point in `values`, and returns true. Columns of parameters are
+  // not used (what start() derives from them is differenced by the caller).
+  // A block that returns false has its units differenced.
+  virtual bool jacobian(int /*unit*/, BlockValues& /*values*/, Eigen::MatrixXd& /*d*/) {
+    return false;
+  }
 
  protected:
   // Each returns the new variable's index.

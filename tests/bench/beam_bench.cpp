@@ -15,6 +15,7 @@
 
 #include "blocks/registry.hpp"
 #include "interpreter/run/model_ode.hpp"
+#include "interpreter/run/simulator.hpp"
 #include "interpreter/session/session.hpp"
 
 namespace {
@@ -92,6 +93,47 @@ void BM_BeamDampedBdf(benchmark::State& st) {
   st.counters["steps_per_s"] = static_cast<double>(steps) / runs;
   st.counters["rhs_per_s"] = static_cast<double>(evals) / runs;
 }
+// The same through the simulator, choosing the Newton matrix: range(2) = 1
+// the model's own Jacobian (automatic differentiation of the tapes, the
+// block's units differenced or its own), 0 CVODE's difference quotients
+// (as before it existed).
+void BM_BeamDampedBdfJacobian(benchmark::State& st) {
+  const int n = static_cast<int>(st.range(0));
+  Beam beam(n, "bdf");
+  beam.command("par eta: 1e-" + std::to_string(st.range(1)));
+  const interp::Model& m = *beam.session.model();
+  interp::SolverSettings s;
+  s.method = interp::Method::Bdf;
+  s.rtol = s.atol = 1e-8;
+  s.problem_jacobian = st.range(2) != 0;
+  interp::Simulator sim(m, s);
+  interp::RunRequest req{.t0 = 0, .t1 = 1, .dt = 0.001};
+  long steps = 0, evals = 0, jacobians = 0;
+  std::string how;
+  for (auto _ : st) {
+    interp::RunState state;
+    const interp::Results r = sim.run(state, beam.session.parameters(), {}, req, {});
+    if (r.failure) {
+      std::cerr << r.failure->message << '\n';
+      std::abort();
+    }
+    steps += r.stats.steps;
+    evals += r.rhs_calls;
+    jacobians += r.stats.jacobian_evals;
+    how = r.stats.jacobian;
+  }
+  const double runs = static_cast<double>(st.iterations());
+  st.counters["steps_per_s"] = static_cast<double>(steps) / runs;
+  st.counters["rhs_per_s"] = static_cast<double>(evals) / runs;
+  st.counters["jacobians_per_s"] = static_cast<double>(jacobians) / runs;
+  st.SetLabel(how);
+}
+BENCHMARK(BM_BeamDampedBdfJacobian)
+    ->Args({64, 4, 0})
+    ->Args({64, 4, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime();
+
 BENCHMARK(BM_BeamDampedBdf)
     ->Args({16, 5})
     ->Args({64, 4})

@@ -109,6 +109,53 @@ void BM_SimulateHandCoded(benchmark::State& st) {
 }
 BENCHMARK(BM_SimulateHandCoded)->Unit(benchmark::kMillisecond);
 
+// Fig 3.5 from rest for 10 s with CVODE BDF at rtol 1e-10, atol 1e-10: the
+// Newton matrix from the tapes' automatic differentiation (parsed), from
+// CVODE's difference quotients (parsed, as before; the hand-coded model has
+// no other).
+template <typename Ode>
+void simulate_bdf(benchmark::State& st, Ode& ode, bool problem_jacobian) {
+  interp::SolverSettings s;
+  s.method = interp::Method::Bdf;
+  s.rtol = 1e-10;
+  s.atol = 1e-10;
+  s.problem_jacobian = problem_jacobian;
+  long evals = 0, steps = 0, jacobians = 0;
+  for (auto _ : st) {
+    double y[6] = {0, 0, 0, 0, 0, 0};
+    auto integ = interp::Integrator::create(s, ode, 6, 0);
+    integ->start(0, y);
+    double t = 0;
+    for (int k = 1; k <= 1000; ++k) integ->advance(k * 0.01, 10, t, y);
+    evals += integ->stats().rhs_evals;
+    steps += integ->stats().steps;
+    jacobians += integ->stats().jacobian_evals;
+    benchmark::DoNotOptimize(y);
+  }
+  const double runs = static_cast<double>(st.iterations());
+  st.counters["rhs_per_run"] = static_cast<double>(evals) / runs;
+  st.counters["steps_per_run"] = static_cast<double>(steps) / runs;
+  st.counters["jacobians_per_run"] = static_cast<double>(jacobians) / runs;
+}
+
+void BM_BdfInterpretedAd(benchmark::State& st) {
+  interp::ModelOde ode(*arm().session.model(), arm().state);
+  simulate_bdf(st, ode, true);
+}
+BENCHMARK(BM_BdfInterpretedAd)->Unit(benchmark::kMillisecond);
+
+void BM_BdfInterpretedDq(benchmark::State& st) {
+  interp::ModelOde ode(*arm().session.model(), arm().state);
+  simulate_bdf(st, ode, false);
+}
+BENCHMARK(BM_BdfInterpretedDq)->Unit(benchmark::kMillisecond);
+
+void BM_BdfHandCoded(benchmark::State& st) {
+  HandCodedOde ode;
+  simulate_bdf(st, ode, true);
+}
+BENCHMARK(BM_BdfHandCoded)->Unit(benchmark::kMillisecond);
+
 // The prompt's loop: change a parameter, simulate again -- the time from
 // `par` to the end of `simu 0 10` on the thesis arm (SIMNON's default
 // tolerance 1e-6, 1001 stored points), nothing re-parsed.
@@ -150,5 +197,7 @@ int main(int argc, char** argv) {
   };
   ratio("BM_RhsInterpreted", "BM_RhsHandCoded");
   ratio("BM_SimulateInterpreted", "BM_SimulateHandCoded");
+  ratio("BM_BdfInterpretedAd", "BM_BdfHandCoded");
+  ratio("BM_BdfInterpretedDq", "BM_BdfHandCoded");
   benchmark::Shutdown();
 }

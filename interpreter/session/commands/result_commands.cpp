@@ -47,6 +47,8 @@ void CommandRunner::disp() {
       o << " (" << r->stats.rhs_evals << " by the solver, " << others
         << (others == 1 ? " checking the start)" : " checking the start and restarts)");
     o << '\n';
+    if (!r->stats.jacobian.empty())
+      o << "jacobians    " << r->stats.jacobian_evals << " (" << r->stats.jacobian << ")\n";
     o << "failures     " << r->stats.error_test_failures << " error test, "
       << r->stats.nonlinear_failures << " convergence\n";
     o << "last step    " << format_number(r->stats.last_step, 6) << '\n';
