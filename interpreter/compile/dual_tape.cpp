@@ -23,9 +23,11 @@ namespace {
 // of about eps^(2/3) (1e-11) instead of the one-sided sqrt(eps) (1e-8).
 // The scale is |x|, but at least 1 so that a variable at 0 still moves.
 // The step is made exactly representable so that (x + h) - (x - h) is 2h.
-double step_for(double x) {
+// One-sided, the error is O(h f'') + O(eps f / h), smallest near sqrt(eps).
+double step_for(double x, bool one_sided) {
   static const double kCbrtEps = std::cbrt(std::numeric_limits<double>::epsilon());
-  const double h = kCbrtEps * std::max(std::fabs(x), 1.0);
+  static const double kSqrtEps = std::sqrt(std::numeric_limits<double>::epsilon());
+  const double h = (one_sided ? kSqrtEps : kCbrtEps) * std::max(std::fabs(x), 1.0);
   volatile double up = x + h;  // volatile: keeps the compiler from folding (x + h) - x
   return up - x;
 }
@@ -64,7 +66,7 @@ void CallDerivatives::run(const std::vector<BlockCall>& calls, uint32_t index, D
   }
   // The columns this pass needs: variables with a tangent (parameters keep
   // their derived constants in the block: the caller differences start()).
-  std::vector<double> x;
+  std::vector<double>& x = x_;
   for (size_t v = 0; v < nv; ++v) {
     if (u.have[v] || vars[v].kind == BlockVarKind::Parameter) continue;
     const auto& t = s[call.slots[v]].d;
@@ -72,33 +74,43 @@ void CallDerivatives::run(const std::vector<BlockCall>& calls, uint32_t index, D
     if (std::find(differenced_.begin(), differenced_.end(), static_cast<int>(index)) ==
         differenced_.end())
       differenced_.push_back(static_cast<int>(index));
-    const double h = step_for(u.values[v]);
+    const double h = step_for(u.values[v], one_sided_);
     x = u.values;
     BlockValues values(x.data(), identity_.data());
     x[v] = u.values[v] + h;
     block.evaluate(call.unit, values);
-    std::vector<double> up(nw);
-    for (size_t w = 0; w < nw; ++w) up[w] = x[static_cast<size_t>(unit.writes[w])];
-    x = u.values;
-    x[v] = u.values[v] - h;
-    block.evaluate(call.unit, values);
-    unit_evaluations_ += 2;
-    for (size_t w = 0; w < nw; ++w)
-      u.d(static_cast<Eigen::Index>(w), static_cast<Eigen::Index>(v)) =
-          (up[w] - x[static_cast<size_t>(unit.writes[w])]) / (2 * h);
+    up_.resize(nw);
+    for (size_t w = 0; w < nw; ++w) up_[w] = x[static_cast<size_t>(unit.writes[w])];
+    if (one_sided_) {
+      ++unit_evaluations_;
+      for (size_t w = 0; w < nw; ++w)
+        u.d(static_cast<Eigen::Index>(w), static_cast<Eigen::Index>(v)) = (up_[w] - u.result[w]) / h;
+    } else {
+      x = u.values;
+      x[v] = u.values[v] - h;
+      block.evaluate(call.unit, values);
+      unit_evaluations_ += 2;
+      for (size_t w = 0; w < nw; ++w)
+        u.d(static_cast<Eigen::Index>(w), static_cast<Eigen::Index>(v)) =
+            (up_[w] - x[static_cast<size_t>(unit.writes[w])]) / (2 * h);
+    }
     u.have[v] = 1;
   }
-  // The writes: their values, and the chain rule through d.
-  for (size_t w = 0; w < nw; ++w) {
-    DualValue r(u.result[w]);
-    for (size_t v = 0; v < nv; ++v) {
-      const double dv = u.d(static_cast<Eigen::Index>(w), static_cast<Eigen::Index>(v));
-      if (dv == 0 || vars[v].kind == BlockVarKind::Parameter) continue;
-      const auto& t = s[call.slots[v]].d;
-      for (int k = 0; k < kDualWidth; ++k) r.d[k] += dv * t[k];
+  // The writes: their values, and the chain rule through d, a column (a
+  // variable with a tangent: few in a pass) at a time.
+  out_.assign(nw, DualValue());
+  for (size_t w = 0; w < nw; ++w) out_[w].v = u.result[w];
+  for (size_t v = 0; v < nv; ++v) {
+    if (vars[v].kind == BlockVarKind::Parameter) continue;
+    const auto& t = s[call.slots[v]].d;
+    if (std::all_of(t.begin(), t.end(), [](double z) { return z == 0; })) continue;
+    const double* col = u.d.col(static_cast<Eigen::Index>(v)).data();
+    for (size_t w = 0; w < nw; ++w) {
+      if (col[w] == 0) continue;
+      for (int k = 0; k < kDualWidth; ++k) out_[w].d[k] += col[w] * t[k];
     }
-    s[call.slots[static_cast<size_t>(unit.writes[w])]] = r;
   }
+  for (size_t w = 0; w < nw; ++w) s[call.slots[static_cast<size_t>(unit.writes[w])]] = out_[w];
 }
 
 // The same expansion as compile/tape.cpp's execute() with modes locked.

@@ -28,6 +28,10 @@ using DualValue = ad::Dual<kDualWidth>;
 // the point changes.
 class CallDerivatives {
  public:
+  // One-sided differences (step sqrt(eps) times the scale, about 1e-8
+  // relative) instead of central ones (cbrt(eps), about 1e-11): half the
+  // unit evaluations, for a Newton matrix, which needs only a few digits.
+  explicit CallDerivatives(bool one_sided = false) : one_sided_(one_sided) {}
   void clear();
   // The calls (indices into Tape::calls) that were differenced, and the
   // number of unit evaluations that took.
@@ -49,7 +53,10 @@ class CallDerivatives {
   std::vector<Unit> units_;
   std::vector<int> differenced_;
   long unit_evaluations_ = 0;
+  bool one_sided_ = false;
   std::vector<uint32_t> identity_;
+  std::vector<double> x_, up_;  // scratch
+  std::vector<DualValue> out_;
 };
 
 // Evaluates `tape` over dual slots with every mode locked at `modes`.

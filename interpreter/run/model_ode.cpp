@@ -46,7 +46,7 @@ std::string ModelOde::jacobian_method() const {
   std::vector<std::string> names;
   for (int b : differenced_blocks_)
     names.push_back(m_.systems()[static_cast<size_t>(m_.blocks()[static_cast<size_t>(b)].system)]->name);
-  return s + " (central differences for block " + join(names, ", ") + ")";
+  return s + " (one-sided differences for block " + join(names, ", ") + ")";
 }
 
 }  // namespace clyde::interp

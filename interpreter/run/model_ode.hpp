@@ -22,7 +22,7 @@ namespace clyde::interp {
 class ModelOde final : public OdeProblem {
  public:
   ModelOde(const Model& m, RunState& st, const std::atomic<bool>* interrupt = nullptr)
-      : m_(m), st_(st), interrupt_(interrupt), engine_(m) {}
+      : m_(m), st_(st), interrupt_(interrupt), engine_(m, true) {}
 
   // Puts time and continuous states into the slots.
   void load(double t, const double* y) {

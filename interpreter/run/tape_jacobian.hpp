@@ -19,7 +19,9 @@ namespace clyde::interp {
 
 class TapeJacobian {
  public:
-  explicit TapeJacobian(const Model& m) : m_(m) {}
+  // `newton`: block units without a Jacobian of their own are differenced
+  // one-sided (CallDerivatives), enough for a Newton matrix at half the cost.
+  explicit TapeJacobian(const Model& m, bool newton = false) : m_(m), calls_(newton) {}
 
   // Which tapes a pass runs, in this order.
   struct Tapes {
