@@ -91,6 +91,13 @@ if(CLYDE_BENCH)
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/bench/rhs_instructions.sh
                    $<TARGET_FILE:arm_rhs_bench> 1.3 1.05)
   set_tests_properties(bench.rhs_instructions PROPERTIES LABELS bench SKIP_RETURN_CODE 77)
+  # Whole BDF runs with the tapes' Jacobian against difference quotients and
+  # the hand-coded arm, in instructions (callgrind); fails above 1.25 (arm
+  # against hand-coded) and 1.1 (beam against difference quotients).
+  add_test(NAME bench.jacobian_instructions
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/bench/jacobian_instructions.sh
+                   $<TARGET_FILE:three_link_bench> $<TARGET_FILE:beam_bench> 1.25 1.1)
+  set_tests_properties(bench.jacobian_instructions PROPERTIES LABELS bench SKIP_RETURN_CODE 77)
   # Fails when set-up or disp grows faster than linearly in the model.
   add_executable(model_size_bench bench/model_size_bench.cpp blocks/support/random_chain.cpp)
   target_link_libraries(model_size_bench PRIVATE clyde_session clyde_blocks clyde_test_tree

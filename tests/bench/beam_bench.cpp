@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include <valgrind/callgrind.h>
+
 #include "blocks/registry.hpp"
 #include "interpreter/run/model_ode.hpp"
 #include "interpreter/run/simulator.hpp"
@@ -141,6 +143,34 @@ BENCHMARK(BM_BeamDampedBdf)
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime();
 
+// `beam_bench --count dq|ad RUNS`: RUNS simulated seconds of the 64-part
+// beam with eta = 1e-4 s under bdf, with CVODE's difference quotients or
+// the model's Jacobian, and nothing else, for callgrind's instruction counts.
+int count(const std::string& which, int runs) {
+  if (which != "dq" && which != "ad") return 2;
+  Beam beam(64, "bdf");
+  beam.command("par eta: 1e-4");
+  interp::SolverSettings s;
+  s.method = interp::Method::Bdf;
+  s.rtol = s.atol = 1e-8;
+  s.problem_jacobian = which == "ad";
+  interp::Simulator sim(*beam.session.model(), s);
+  const interp::RunRequest req{.t0 = 0, .t1 = 1, .dt = 0.001};
+  CALLGRIND_TOGGLE_COLLECT;
+  for (int r = 0; r < runs; ++r) {
+    interp::RunState state;
+    const interp::Results res = sim.run(state, beam.session.parameters(), {}, req, {});
+    benchmark::DoNotOptimize(res.rows());
+  }
+  CALLGRIND_TOGGLE_COLLECT;
+  return 0;
+}
+
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  if (argc == 4 && std::string(argv[1]) == "--count") return count(argv[2], std::atoi(argv[3]));
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+}

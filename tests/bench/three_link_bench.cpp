@@ -8,6 +8,9 @@
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <string>
+
+#include <valgrind/callgrind.h>
 
 #include "interpreter/run/model_ode.hpp"
 #include "interpreter/session/session.hpp"
@@ -187,7 +190,33 @@ class RatioReporter : public benchmark::ConsoleReporter {
 
 }  // namespace
 
+// `three_link_bench --count CASE RUNS`: RUNS simulations of one BDF case
+// (bdf-ad, bdf-dq, bdf-hand) and nothing else, for counting instructions
+// under callgrind (deterministic, unlike time on a shared machine).
+int count(const std::string& which, int runs) {
+  interp::SolverSettings s;
+  s.method = interp::Method::Bdf;
+  s.rtol = s.atol = 1e-10;
+  s.problem_jacobian = which == "bdf-ad";
+  interp::ModelOde parsed(*arm().session.model(), arm().state);
+  HandCodedOde hand;
+  interp::OdeProblem& ode = which == "bdf-hand" ? static_cast<interp::OdeProblem&>(hand) : parsed;
+  if (which != "bdf-ad" && which != "bdf-dq" && which != "bdf-hand") return 2;
+  CALLGRIND_TOGGLE_COLLECT;
+  for (int r = 0; r < runs; ++r) {
+    double y[6] = {0, 0, 0, 0, 0, 0};
+    auto integ = interp::Integrator::create(s, ode, 6, 0);
+    integ->start(0, y);
+    double t = 0;
+    for (int k = 1; k <= 1000; ++k) integ->advance(k * 0.01, 10, t, y);
+    benchmark::DoNotOptimize(y);
+  }
+  CALLGRIND_TOGGLE_COLLECT;
+  return 0;
+}
+
 int main(int argc, char** argv) {
+  if (argc == 4 && std::string(argv[1]) == "--count") return count(argv[2], std::atoi(argv[3]));
   benchmark::Initialize(&argc, argv);
   RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);

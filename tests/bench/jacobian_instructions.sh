@@ -1,0 +1,53 @@
+#!/bin/sh
+# Instructions of whole BDF runs with the model's Jacobian (automatic
+# differentiation of the tapes) against CVODE's difference quotients and
+# against the hand-coded arm, counted by callgrind (deterministic, unlike
+# time on a shared machine), as ratios within the same run:
+#   arm ad / hand     the parsed three-link arm (AD Jacobian) against the
+#                     hand-coded C++ (difference quotients), BDF at 1e-10
+#   arm dq / hand     the same parsed arm with difference quotients
+#   beam ad / dq      springbeam(64), eta = 1e-4 s, one simulated second
+# Usage: jacobian_instructions.sh THREE_LINK_BENCH BEAM_BENCH [MAX_ARM MAX_BEAM]
+# Exits 1 when arm ad / hand or beam ad / dq exceeds its bound; skips (77)
+# without valgrind.
+set -eu
+arm_bench=$1
+beam_bench=$2
+max_arm=${3:-}
+max_beam=${4:-}
+command -v valgrind >/dev/null 2>&1 || { echo "valgrind not installed: skipped"; exit 77; }
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+
+# total BENCH CASE RUNS: instructions of RUNS runs of CASE.
+total() {
+  valgrind --tool=callgrind --collect-atstart=no --callgrind-out-file="$dir/$2.out" \
+    "$1" --count "$2" "$3" >/dev/null 2>"$dir/$2.log" || { cat "$dir/$2.log"; exit 2; }
+  t=$(sed -n 's/^summary: *//p' "$dir/$2.out")
+  [ -n "$t" ] || t=$(sed -n 's/^totals: *//p' "$dir/$2.out")
+  echo "$t"
+}
+
+arm_ad=$(total "$arm_bench" bdf-ad 3)
+arm_dq=$(total "$arm_bench" bdf-dq 3)
+arm_hand=$(total "$arm_bench" bdf-hand 3)
+beam_ad=$(total "$beam_bench" ad 1)
+beam_dq=$(total "$beam_bench" dq 1)
+echo "instructions:"
+echo "  arm, 3 runs of 10 s:  ad $arm_ad  dq $arm_dq  hand $arm_hand"
+echo "  beam, 1 s:            ad $beam_ad  dq $beam_dq"
+arm_ratio=$(echo "$arm_ad $arm_hand" | awk '{ printf "%.3f", $1 / $2 }')
+echo "arm ad / hand = $arm_ratio"
+echo "arm dq / hand = $(echo "$arm_dq $arm_hand" | awk '{ printf "%.3f", $1 / $2 }')"
+beam_ratio=$(echo "$beam_ad $beam_dq" | awk '{ printf "%.3f", $1 / $2 }')
+echo "beam ad / dq = $beam_ratio"
+status=0
+if [ -n "$max_arm" ] && awk "BEGIN { exit !($arm_ratio > $max_arm) }"; then
+  echo "arm ad / hand above $max_arm"
+  status=1
+fi
+if [ -n "$max_beam" ] && awk "BEGIN { exit !($beam_ratio > $max_beam) }"; then
+  echo "beam ad / dq above $max_beam"
+  status=1
+fi
+exit $status
