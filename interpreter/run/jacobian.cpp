@@ -132,7 +132,9 @@ Eigen::MatrixXd model_jacobian(const Model& m, RunState& st, std::span<const uin
     by_ad(through_tapes, {.per_run = true, .rhs = true, .rest = true});
     for (size_t j : differenced) {
       difference_column(m, st, columns[j], rows, J.col(static_cast<Eigen::Index>(j)));
-      differenced_names.push_back("parameter " + m.display_name(m.variables_in_slot(columns[j]).front()));
+      const std::span<const int> named = m.variables_in_slot(columns[j]);
+      differenced_names.push_back(named.empty() ? "slot " + std::to_string(columns[j])
+                                                : "parameter " + m.display_name(named.front()));
     }
   }
   if (method) {
