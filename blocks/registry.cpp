@@ -2,6 +2,8 @@
 
 #include "blocks/arm_block.hpp"
 #include "blocks/import_block.hpp"
+#include "blocks/linear/state_space.hpp"
+#include "blocks/linear/transfer_function.hpp"
 #include "blocks/mq3_block.hpp"
 #include "blocks/spring_beam.hpp"
 #include "interpreter/system/block.hpp"
@@ -24,6 +26,18 @@ void register_all() {
        .make = &SpringBeamBlock::make,
        .arguments = "[n] [a]: n parts, an integer >= 1 and <= 4096 (default 2); a (or 4-38a) for "
                     "k = n E I/L (eq. 4-38a) instead of k = (n+1) E I/L (eq. 4-38)"});
+  interp::register_block(
+      {.name = "tf",
+       .summary = "a linear block from its transfer function's coefficients (input u, output y)",
+       .make = &make_tf,
+       .arguments = "NUM, DEN: the numerator's and denominator's coefficients, highest power "
+                    "first, separated by blanks; proper (tf(1, 1 2 5) is 1/(s^2 + 2 s + 5))"});
+  interp::register_block(
+      {.name = "ss",
+       .summary = "a linear block from its state-space matrices A, B, C, D",
+       .make = &make_ss,
+       .arguments = "A, B, C[, D]: rows separated by ';', numbers by blanks (D zero when left "
+                    "out), or FILE: a file of the matrices, each after its name"});
   interp::register_block(
       {.name = "import",
        .summary = "measured data from a CSV file: one output a column, interpolated in time",

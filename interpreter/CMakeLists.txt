@@ -41,10 +41,16 @@ clyde_room(clyde_solvers ${I}/solvers
 
 # A model run over time: the simulator, discrete events, results.
 clyde_room(clyde_run ${I}/run SOURCES run/simulator.cpp run/results.cpp run/non_finite.cpp
+           run/jacobian_provisional.cpp
            PUBLIC clyde_compile clyde_solvers clyde_lang clyde_text)
 
-# Analysis of results and models (frequency now; linearisation later).
-clyde_room(clyde_analysis ${I}/analysis SOURCES analysis/frequency.cpp PRIVATE Eigen3::Eigen)
+# Analysis of results and models: the dominant frequency of a signal, and
+# linear analysis (linearisation, poles, zeros, frequency and time responses).
+clyde_room(clyde_analysis ${I}/analysis
+           SOURCES analysis/frequency.cpp analysis/complex_list.cpp analysis/poles.cpp
+                   analysis/zeros.cpp analysis/bode.cpp analysis/time_response.cpp
+                   analysis/linearise.cpp analysis/response_results.cpp
+           PUBLIC clyde_run Eigen3::Eigen PRIVATE clyde_text)
 
 # The operating system: child processes, temporary files.
 clyde_room(clyde_os ${I}/os SOURCES os/child_process.cpp os/temp_file.cpp)
@@ -67,6 +73,7 @@ clyde_room(clyde_session ${I}/session
                    session/commands/parameter_files.cpp session/commands/run_commands.cpp
                    session/commands/result_commands.cpp session/commands/plot_commands.cpp
                    session/commands/macro_commands.cpp session/commands/help_commands.cpp
+                   session/commands/analysis_commands.cpp
                    session/help_text.cpp session/progress_bar.cpp
                    ${CMAKE_CURRENT_BINARY_DIR}/help_text_data.cpp
            PUBLIC clyde_run clyde_plot clyde_lang

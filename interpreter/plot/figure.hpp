@@ -40,6 +40,9 @@ struct Panel {
   std::optional<std::pair<double, double>> xrange, yrange;
   LegendPlace legend = LegendPlace::Auto;
   std::vector<Mark> marks;
+  // A logarithmic horizontal axis (a Bode plot's frequency); its x values
+  // must then be positive.
+  bool log_x = false;
 };
 
 struct Figure {

@@ -280,6 +280,8 @@ std::string build_script(const Figure& f, const std::string& terminal,
     std::pair<Range, Range> ranges = panel_ranges(panel);
     const LegendPlace place = legend_place(panel, ranges, canvas, f.rows, f.cols);
     const auto& [xr, yr] = ranges;
+    // Settings carry over between the panels of a multiplot: say it each time.
+    s += panel.log_x ? "set logscale x\n" : "unset logscale x\n";
     s += set_range("x", xr) + set_range("y", yr);
     s += "set ytics " + number(y_tic_step(yr, canvas, f.rows)) + "\n";
     // In characters a grid is a field of dots that hides the curves.

@@ -30,6 +30,7 @@ Figure PlotState::figure(const std::deque<StoredRun>& runs) const {
     panel.legend = p.legend;
     panel.marks = p.marks;
     bool phase = false;
+    std::string against = "t";  // the independent variable's name: t, or omega for a Bode run
     for (const Curve& c : p.curves) {
       const StoredRun* run = nullptr;
       for (const StoredRun& r : runs)
@@ -48,9 +49,11 @@ Figure PlotState::figure(const std::deque<StoredRun>& runs) const {
         s.y.push_back(res.value(i, yc));
       }
       phase = phase || c.x.has_value();
+      against = res.time_name;
+      panel.log_x = panel.log_x || (res.log_x && !c.x);
       panel.series.push_back(std::move(s));
     }
-    if (!panel.series.empty() && !phase) panel.xlabel = "t";
+    if (!panel.series.empty() && !phase) panel.xlabel = against;
     if (p.xlabel) panel.xlabel = *p.xlabel;
     if (p.ylabel) panel.ylabel = *p.ylabel;
     f.panels.push_back(std::move(panel));

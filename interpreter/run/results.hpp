@@ -28,6 +28,12 @@ struct Results {
   std::vector<std::string> time_aliases;
   std::vector<double> time;
   std::vector<double> data;       // row-major: time.size() rows x names.size()
+  // A linear analysis stored as a run (bode, step, impulse): what it is
+  // ("bode of y <- u, ..."), shown by `disp runs` instead of the solver; ""
+  // for a simulation. Its independent variable is `time` under time_name
+  // (omega for a Bode run), drawn on a log axis when log_x.
+  std::string analysis;
+  bool log_x = false;
 
   int number = 0;                    // the run's number in the session (1, 2, ...)
   std::vector<std::string> systems;  // the model: "ThreeLinkSys", "left=arm"

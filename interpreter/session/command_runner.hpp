@@ -44,6 +44,13 @@ class CommandRunner {
   void disp();
   void export_results();
   void freq();
+  // commands/analysis_commands.cpp
+  void linearize();
+  void poles();
+  void zeros();
+  void bode();
+  void step();
+  void impulse();
   // commands/plot_commands.cpp
   void plot();
   void show();
@@ -112,6 +119,20 @@ class CommandRunner {
   CheckedSystemPtr imported(size_t arg, const ast::BlockSpec& spec);
   void add_made(std::vector<CheckedSystemPtr>& systems, CheckedSystemPtr made, size_t i);
   std::vector<int> store_list();
+  // Linear analysis (commands/analysis_commands.cpp): the linearisation for
+  // the present model and settings, made on demand (and reported) when
+  // there is none; the default channel, described; `disp linear`.
+  std::shared_ptr<const LinearAnalysis> current_linear();
+  std::shared_ptr<const LinearAnalysis> make_linear(std::vector<int> inputs, std::vector<int> outputs,
+                                                    std::string chosen);
+  std::string default_channel(std::vector<int>& inputs, std::vector<int>& outputs);
+  void report_linear(const LinearAnalysis& a, const std::string& prefix);
+  void disp_linear();
+  const AnalyticResponse* analytic(const LinearAnalysis& a);
+  void need_channel(const LinearAnalysis& a);
+  int count_arg(size_t i);
+  void keep_response(Results r, const std::string& what);
+  void time_response(bool impulse);
   std::vector<Curve> curves();
   void draw();
 

@@ -146,6 +146,11 @@ std::shared_ptr<const Results> Session::simulate(const RunRequest& request,
     return std::make_shared<const Results>(std::move(r));  // refused: not a run to keep
   run_state_ = std::move(state);
   if (!request.resume) last_run_ = request;
+  return keep(std::move(r));
+}
+
+std::shared_ptr<const Results> Session::keep(Results r) {
+  const Model& m = *model_;
   r.number = ++run_count_;
   for (const auto* set : {&parameters_, &initial_values_})
     for (const auto& [var, value] : *set)

@@ -39,6 +39,7 @@ namespace clyde::interp {
 
 class Gnuplot;
 class Model;
+struct LinearAnalysis;  // linear_analysis.hpp
 struct CheckedSystem;
 using ModelPtr = std::shared_ptr<const Model>;
 using CheckedSystemPtr = std::shared_ptr<const CheckedSystem>;
@@ -155,8 +156,28 @@ class Session {
   // the time reached.
   std::shared_ptr<const Results> simulate(const RunRequest& request, const std::vector<int>& store,
                                           const std::function<void(double)>& progress = {});
+  // Keeps the results of an analysis (bode, step, impulse) as the latest
+  // run: numbered, labelled with the model and the settings as a
+  // simulation is, so that plot, export and disp runs see it.
+  std::shared_ptr<const Results> keep(Results r);
   const Results* results() const { return runs_.empty() ? nullptr : runs_.back().results.get(); }
   const std::deque<StoredRun>& runs() const { return runs_; }
+
+  // ---- linear analysis -----------------------------------------------------
+  // The latest linearisation (linearize, or one made on demand), null
+  // before any; current() tells whether it was made for the present model
+  // and settings.
+  const std::shared_ptr<const LinearAnalysis>& linear() const { return linear_; }
+  bool linear_current() const {
+    return linear_ && linear_model_ == model_ && linear_parameters_ == parameters_ &&
+           linear_initial_values_ == initial_values_;
+  }
+  void set_linear(std::shared_ptr<const LinearAnalysis> a) {
+    linear_ = std::move(a);
+    linear_model_ = model_;
+    linear_parameters_ = parameters_;
+    linear_initial_values_ = initial_values_;
+  }
 
   // ---- macros --------------------------------------------------------------
   // The text given for a formal of the running macro, if `key` is one.
@@ -213,6 +234,9 @@ class Session {
   SolverSettings settings_;
   std::optional<RunRequest> last_run_;
   std::deque<StoredRun> runs_;
+  std::shared_ptr<const LinearAnalysis> linear_;
+  ModelPtr linear_model_;  // what linear_ was made for
+  Overrides linear_parameters_, linear_initial_values_;
   int run_count_ = 0;
   RunState run_state_;
   PlotState plot_;

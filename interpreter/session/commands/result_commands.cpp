@@ -60,14 +60,21 @@ void CommandRunner::disp() {
     if (s_.runs().empty()) s_.out() << "no runs\n";
     for (const StoredRun& run : s_.runs()) {
       const Results& r = *run.results;
-      s_.out() << "run " << run.number << ": " << join(r.systems, " ") << ", "
-               << format_number(r.t_start, kShownDigits) << " to "
-               << format_number(r.t_reached, kShownDigits) << ", "
-               << method_description(r.settings)
-               << (r.failure ? (r.interrupted ? ", interrupted" : ", failed") : "");
+      s_.out() << "run " << run.number << ": " << join(r.systems, " ") << ", ";
+      if (!r.analysis.empty())  // a linear analysis kept as a run
+        s_.out() << r.analysis;
+      else
+        s_.out() << format_number(r.t_start, kShownDigits) << " to "
+                 << format_number(r.t_reached, kShownDigits) << ", "
+                 << method_description(r.settings)
+                 << (r.failure ? (r.interrupted ? ", interrupted" : ", failed") : "");
       if (!r.changed.empty()) s_.out() << "; " << join(r.changed, ", ");
       s_.out() << (run.number == s_.runs().back().number ? "  (latest)" : "") << '\n';
     }
+    return;
+  }
+  if (cmd_.args.size() == 1 && ast::lower(word(0)) == "linear") {
+    disp_linear();
     return;
   }
   if (cmd_.args.size() == 1 && ast::lower(word(0)) == "events") {
