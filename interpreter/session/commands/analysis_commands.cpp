@@ -233,7 +233,8 @@ void CommandRunner::poles() {
   const std::shared_ptr<const LinearAnalysis> a = current_linear();
   std::vector<std::complex<double>> p;
   if (const AnalyticResponse* g = analytic(*a))
-    p = g->poles(count > 0 ? count : kAnalyticCount);
+    p = g->poles((count > 0 ? count : kAnalyticCount) + 1);  // + 1: a pair cut in two is kept whole
+  if (a->analytic_block >= 0 && count < 0) p = first_values(p, kAnalyticCount);
   else
     p = interp::poles(a->linear.ss.A);
   if (count > 0) p = first_values(p, count);
@@ -252,7 +253,8 @@ void CommandRunner::zeros() {
            "a transfer function's zeros are found channel by channel: choose one input and one "
            "output with linearize INPUT -> OUTPUT",
            cmd_.verb.length());
-    z = g->zeros(a->analytic_outputs[0], a->analytic_inputs[0], count > 0 ? count : kAnalyticCount);
+    z = g->zeros(a->analytic_outputs[0], a->analytic_inputs[0], (count > 0 ? count : kAnalyticCount) + 1);
+    if (count < 0) z = first_values(z, kAnalyticCount);
   } else {
     std::string why;
     auto found = transmission_zeros(a->linear.ss, why);
