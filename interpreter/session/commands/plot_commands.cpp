@@ -45,6 +45,10 @@ std::vector<Curve> CommandRunner::curves() {
   };
   auto stored = [&](size_t i, const std::string& name) {
     if (r->column_of(name) != -1) return;  // a stored variable or the time
+    if (!r->analysis.empty())  // a linear analysis: its columns are no model variables
+      fail_arg(i, "the last run (" + r->analysis + ") has no column '" + name + "'" +
+                      did_you_mean(name, r->names) + "; its columns: " + r->time_name + " " +
+                      join(r->names, " "));
     // A variable of the model that was not stored, or no variable at all.
     if (s_.model()) variable(name, "", cmd_.args[i].offset, static_cast<uint32_t>(name.size()));
     fail_arg(i, "'" + name + "' was not stored in the last run; add it to the store list and "

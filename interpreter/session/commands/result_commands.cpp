@@ -112,6 +112,15 @@ void CommandRunner::export_results() {
   const std::string file = word(0);
   std::vector<int> columns;
   for (size_t i = 1; i < cmd_.args.size(); ++i) {
+    if (!r->analysis.empty()) {  // a linear analysis: its columns are no model variables
+      const int c = r->column_of(word(i));
+      if (c == -1)
+        fail_arg(i, "the last run (" + r->analysis + ") has no column '" + word(i) + "'" +
+                        did_you_mean(word(i), r->names) + "; its columns: " + r->time_name + " " +
+                        join(r->names, " "));
+      if (c != Results::kTimeColumn) columns.push_back(c);
+      continue;
+    }
     const int v = variable_or_time(i);
     if (v == kTime) continue;  // always the first column
     int column = -1;
