@@ -46,6 +46,12 @@ foreach(golden IN LISTS e2e_goldens)
            COMMAND golden_runner $<TARGET_FILE:clyde> ${CMAKE_CURRENT_SOURCE_DIR}/e2e/cases ${name})
   set_tests_properties(e2e.${name} PROPERTIES LABELS e2e)
 endforeach()
+# Linear analysis against scipy.signal (Debian's python3-scipy); skipped
+# with a message when scipy cannot be imported.
+add_test(NAME scipy.linear_analysis
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scipy/check_against_scipy.py
+                 $<TARGET_FILE:clyde> ${CMAKE_CURRENT_SOURCE_DIR}/scipy)
+set_tests_properties(scipy.linear_analysis PROPERTIES LABELS e2e SKIP_RETURN_CODE 77)
 # Every example in docs/*.md runs as a test.
 add_executable(doc_runner e2e/doc_runner.cpp)
 file(GLOB docs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md)

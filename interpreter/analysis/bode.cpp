@@ -69,7 +69,8 @@ std::vector<double> unwrapped_phase_degrees(const std::vector<std::complex<doubl
   std::vector<double> out;
   double previous = std::nan("");
   for (const std::complex<double>& g : values) {
-    if (!std::isfinite(g.real()) || !std::isfinite(g.imag())) {
+    // An exact zero (a channel with no path from its input) has no phase.
+    if (!std::isfinite(g.real()) || !std::isfinite(g.imag()) || g == 0.0) {
       out.push_back(std::nan(""));
       previous = std::nan("");
       continue;

@@ -31,8 +31,8 @@ std::vector<double> log_grid(double w0, double w1, int n);
 
 // The phase of each value in degrees, continued across the +-180 degree
 // cut (each step changed by the multiple of 360 that makes it smallest),
-// starting in (-180, 180]. Non-finite values give NaN and restart the
-// continuation after them.
+// starting in (-180, 180]. Non-finite values and exact zeros give NaN and
+// restart the continuation after them.
 std::vector<double> unwrapped_phase_degrees(const std::vector<std::complex<double>>& values);
 
 }  // namespace clyde::interp
