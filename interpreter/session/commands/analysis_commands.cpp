@@ -319,9 +319,19 @@ void CommandRunner::bode() {
 }
 
 void CommandRunner::time_response(bool impulse) {
-  need_args(1, 1);
+  need_args(1, 2);
   const double t1 = number(0);
   if (!(t1 > 0 && std::isfinite(t1))) fail_arg(0, "the final time must be above 0");
+  // As simu: 1000 intervals unless DT is given; then as many as make the
+  // step at most DT, so that the last point is T1.
+  int intervals = 1000;
+  if (cmd_.args.size() > 1) {
+    const double dt = number(1);
+    if (!(dt > 0 && dt <= t1)) fail_arg(1, "the interval DT must be above 0 and at most T1");
+    const double n = std::ceil(t1 / dt * (1 - 1e-12));
+    if (!(n <= 1e7)) fail_arg(1, "DT is too small: more than 10000000 points");
+    intervals = static_cast<int>(n);
+  }
   const std::shared_ptr<const LinearAnalysis> a = current_linear();
   need_channel(*a);
   LinearModel lm = a->linear;
@@ -343,7 +353,8 @@ void CommandRunner::time_response(bool impulse) {
     }
     source = ", by " + g->realisation_description(kAnalyticModes);
   }
-  const TimeResponse tr = impulse ? impulse_response(lm.ss, t1) : step_response(lm.ss, t1);
+  const TimeResponse tr =
+      impulse ? impulse_response(lm.ss, t1, intervals) : step_response(lm.ss, t1, intervals);
   keep_response(time_results(lm, tr),
                 std::string(impulse ? "impulse" : "step") + " response of " + join(lm.outputs, " ") +
                     " <- " + join(lm.inputs, " ") + ", 0 to " + format_number(t1) + ", " +
