@@ -98,6 +98,12 @@ if(CLYDE_BENCH)
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/bench/rhs_instructions.sh
                    $<TARGET_FILE:arm_rhs_bench> 1.3 1.05)
   set_tests_properties(bench.rhs_instructions PROPERTIES LABELS bench SKIP_RETURN_CODE 77)
+  # A 300-point Bode of a linearised model of order 200 against a fresh LU
+  # a frequency.
+  add_executable(bode_bench bench/bode_bench.cpp)
+  target_link_libraries(bode_bench PRIVATE clyde_session clyde_analysis benchmark::benchmark)
+  add_test(NAME bench.bode COMMAND bode_bench --benchmark_min_time=0.01)
+  set_tests_properties(bench.bode PROPERTIES LABELS bench)
   # Fails when set-up or disp grows faster than linearly in the model.
   add_executable(model_size_bench bench/model_size_bench.cpp blocks/support/random_chain.cpp)
   target_link_libraries(model_size_bench PRIVATE clyde_session clyde_blocks clyde_test_tree

@@ -15,12 +15,23 @@ namespace clyde::interp {
 
 class FrequencyResponse {
  public:
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  // The elimination's matrices, as real and imaginary parts, reused from
+  // one frequency to the next.
+  struct Workspace {
+    RowMajor Wr, Wi, Rr, Ri;
+    Eigen::MatrixXd Xr, Xi;
+  };
+
   explicit FrequencyResponse(const StateSpace& sys);
   // G(s), outputs x inputs; an s at a pole gives non-finite entries.
   Eigen::MatrixXcd at(std::complex<double> s) const;
+  Eigen::MatrixXcd at(std::complex<double> s, Workspace& w) const;
+  // G(j omega) for each omega.
+  std::vector<Eigen::MatrixXcd> along(const std::vector<double>& omega) const;
 
  private:
-  Eigen::MatrixXd H_;    // Q^T A Q, upper Hessenberg
+  RowMajor H_;           // Q^T A Q, upper Hessenberg
   Eigen::MatrixXd QtB_;  // Q^T B
   Eigen::MatrixXd CQ_;   // C Q
   Eigen::MatrixXd D_;

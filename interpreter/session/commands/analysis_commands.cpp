@@ -309,8 +309,7 @@ void CommandRunner::bode() {
     }
     source = ", from the transfer function";
   } else {
-    const FrequencyResponse fr(a->linear.ss);
-    for (double w : omega) G.push_back(fr.at({0.0, w}));
+    G = FrequencyResponse(a->linear.ss).along(omega);
   }
   keep_response(bode_results(a->linear, omega, G),
                 "bode of " + join(a->linear.outputs, " ") + " <- " + join(a->linear.inputs, " ") +
