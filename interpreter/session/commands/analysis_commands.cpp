@@ -107,6 +107,22 @@ std::shared_ptr<const LinearAnalysis> CommandRunner::make_linear(std::vector<int
   std::optional<LinearModel> lm =
       linearise(m, s_.parameters(), s_.initial_values(), inputs, outputs, why);
   if (!lm) fail(cmd_.offset, "cannot linearise: " + why, cmd_.verb.length());
+  // A non-finite derivative (sqrt(x) at x = 0) would make every answer
+  // meaningless, and eigenvalue iterations on NaN do not converge: say which.
+  const std::vector<std::string>* rows[] = {&lm->states, &lm->states, &lm->outputs, &lm->outputs};
+  const std::vector<std::string>* cols[] = {&lm->states, &lm->inputs, &lm->states, &lm->inputs};
+  const Eigen::MatrixXd* mats[] = {&lm->ss.A, &lm->ss.B, &lm->ss.C, &lm->ss.D};
+  const char* const prefix[] = {"d", "d", "", ""};
+  for (int k = 0; k < 4; ++k)
+    for (Eigen::Index i = 0; i < mats[k]->rows(); ++i)
+      for (Eigen::Index j = 0; j < mats[k]->cols(); ++j)
+        if (!std::isfinite((*mats[k])(i, j)))
+          fail(cmd_.offset,
+               std::string("cannot linearise here: the derivative of ") + prefix[k] +
+                   (*rows[k])[static_cast<size_t>(i)] + (k < 2 ? "/dt" : "") + " with respect to " +
+                   (*cols[k])[static_cast<size_t>(j)] + " is " + format_number((*mats[k])(i, j)) +
+                   " at the initial values",
+               cmd_.verb.length());
   auto a = std::make_shared<LinearAnalysis>();
   a->model = &m;
   a->linear = std::move(*lm);
