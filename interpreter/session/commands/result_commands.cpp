@@ -28,6 +28,8 @@ void CommandRunner::disp() {
   if (cmd_.args.size() == 1 && ast::lower(word(0)) == "solver") {
     const Results* r = s_.results();
     if (!r) fail_arg(0, "no simulation has run yet");
+    if (!r->analysis.empty())
+      fail_arg(0, "the last run (" + r->analysis + ") is a linear analysis, which no solver made");
     std::ostream& o = s_.out();
     const SolverSettings& st = r->settings;
     o << "method       " << method_name(st.method)
