@@ -81,7 +81,12 @@ std::vector<std::string> complete(const Session& session, const std::string& lin
     add("solver");
     add("events");
     add("runs");
+    add("linear");
   }
+  // A linear analysis's columns (dB, phase, ...) are no model variables.
+  if ((verb == "plot" || verb == "show" || verb == "ashow" || verb == "export") && session.results() &&
+      !session.results()->analysis.empty())
+    for (const std::string& n : session.results()->names) add(n);
   if (files || out.empty())
     for (const std::string& f : complete_file_names(word))
       out.push_back(f.find(' ') != std::string::npos || quoted
