@@ -16,6 +16,9 @@
 //   latest's. A failed run is kept like a completed one.
 // - run_state() is valid only after a run of the current model; load()
 //   invalidates it, and last_request() with it.
+// - linear() is the latest linearisation; linear_current() holds exactly
+//   while the model, parameters() and initial_values() are those it was
+//   made for (it keeps that model alive, so its variable indices stay valid).
 #pragma once
 
 #include <atomic>
