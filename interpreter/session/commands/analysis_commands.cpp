@@ -344,7 +344,7 @@ void CommandRunner::time_response(bool impulse) {
     const double dt = number(1);
     if (!(dt > 0 && dt <= t1)) fail_arg(1, "the interval DT must be above 0 and at most T1");
     const double n = std::ceil(t1 / dt * (1 - 1e-12));
-    if (!(n <= 1e7)) fail_arg(1, "DT is too small: more than 10000000 points");
+    if (!(n <= 1e6)) fail_arg(1, "DT is too small: more than 1000000 points");
     intervals = static_cast<int>(n);
   }
   const std::shared_ptr<const LinearAnalysis> a = current_linear();
