@@ -6,6 +6,8 @@
 #include "blocks/beam/beam_ritz.hpp"
 #include "blocks/beam/beam_springs.hpp"
 #include "blocks/import_block.hpp"
+#include "blocks/linear/state_space.hpp"
+#include "blocks/linear/transfer_function.hpp"
 #include "blocks/mq3_block.hpp"
 #include "blocks/spring_beam.hpp"
 #include "interpreter/system/block.hpp"
@@ -41,6 +43,18 @@ void register_all() {
        .summary = "the one-link flexible arm with N cantilever modes (thesis 4.3)",
        .make = &beam::BeamModalBlock::make,
        .arguments = "[N]: the cantilever modes (an integer >= 1 and <= 200, default 8)"});
+  interp::register_block(
+      {.name = "tf",
+       .summary = "a linear block from its transfer function's coefficients (input u, output y)",
+       .make = &make_tf,
+       .arguments = "NUM, DEN: the numerator's and denominator's coefficients, highest power "
+                    "first, separated by blanks; proper (tf(1, 1 2 5) is 1/(s^2 + 2 s + 5))"});
+  interp::register_block(
+      {.name = "ss",
+       .summary = "a linear block from its state-space matrices A, B, C, D",
+       .make = &make_ss,
+       .arguments = "A, B, C[, D]: rows separated by ';', numbers by blanks (D zero when left "
+                    "out), or FILE: a file of the matrices, each after its name"});
   interp::register_block(
       {.name = "import",
        .summary = "measured data from a CSV file: one output a column, interpolated in time",

@@ -31,6 +31,7 @@ clyde_test_folder(compile interpreter/compile clyde_session)
 clyde_test_folder(solvers interpreter/solvers clyde_solvers sundials_serial)
 clyde_test_folder(run interpreter/run clyde_session)
 clyde_test_folder(plot interpreter/plot clyde_plot)
+clyde_test_folder(analysis interpreter/analysis clyde_session clyde_analysis clyde_blocks)
 clyde_test_folder(session interpreter/session clyde_session clyde_blocks)
 clyde_test_folder(model model clyde_test_support)
 clyde_test_folder(thesis thesis clyde_session clyde_analysis clyde_blocks clyde_test_support)
@@ -45,6 +46,12 @@ foreach(golden IN LISTS e2e_goldens)
            COMMAND golden_runner $<TARGET_FILE:clyde> ${CMAKE_CURRENT_SOURCE_DIR}/e2e/cases ${name})
   set_tests_properties(e2e.${name} PROPERTIES LABELS e2e)
 endforeach()
+# Linear analysis against scipy.signal (Debian's python3-scipy); skipped
+# with a message when scipy cannot be imported.
+add_test(NAME scipy.linear_analysis
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scipy/check_against_scipy.py
+                 $<TARGET_FILE:clyde> ${CMAKE_CURRENT_SOURCE_DIR}/scipy)
+set_tests_properties(scipy.linear_analysis PROPERTIES LABELS e2e SKIP_RETURN_CODE 77)
 # Every example in docs/*.md runs as a test.
 add_executable(doc_runner e2e/doc_runner.cpp)
 file(GLOB docs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md)
@@ -103,6 +110,12 @@ if(CLYDE_BENCH)
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/bench/jacobian_instructions.sh
                    $<TARGET_FILE:three_link_bench> $<TARGET_FILE:beam_bench> 1.25 1.1)
   set_tests_properties(bench.jacobian_instructions PROPERTIES LABELS bench SKIP_RETURN_CODE 77)
+  # A 300-point Bode of a linearised model of order 200 against a fresh LU
+  # a frequency.
+  add_executable(bode_bench bench/bode_bench.cpp)
+  target_link_libraries(bode_bench PRIVATE clyde_session clyde_analysis benchmark::benchmark)
+  add_test(NAME bench.bode COMMAND bode_bench --benchmark_min_time=0.01)
+  set_tests_properties(bench.bode PROPERTIES LABELS bench)
   # Fails when set-up or disp grows faster than linearly in the model.
   add_executable(model_size_bench bench/model_size_bench.cpp blocks/support/random_chain.cpp)
   target_link_libraries(model_size_bench PRIVATE clyde_session clyde_blocks clyde_test_tree

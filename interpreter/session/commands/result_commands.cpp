@@ -28,6 +28,8 @@ void CommandRunner::disp() {
   if (cmd_.args.size() == 1 && ast::lower(word(0)) == "solver") {
     const Results* r = s_.results();
     if (!r) fail_arg(0, "no simulation has run yet");
+    if (!r->analysis.empty())
+      fail_arg(0, "the last run (" + r->analysis + ") is a linear analysis, which no solver made");
     std::ostream& o = s_.out();
     const SolverSettings& st = r->settings;
     o << "method       " << method_name(st.method)
@@ -62,14 +64,21 @@ void CommandRunner::disp() {
     if (s_.runs().empty()) s_.out() << "no runs\n";
     for (const StoredRun& run : s_.runs()) {
       const Results& r = *run.results;
-      s_.out() << "run " << run.number << ": " << join(r.systems, " ") << ", "
-               << format_number(r.t_start, kShownDigits) << " to "
-               << format_number(r.t_reached, kShownDigits) << ", "
-               << method_description(r.settings)
-               << (r.failure ? (r.interrupted ? ", interrupted" : ", failed") : "");
+      s_.out() << "run " << run.number << ": " << join(r.systems, " ") << ", ";
+      if (!r.analysis.empty())  // a linear analysis kept as a run
+        s_.out() << r.analysis;
+      else
+        s_.out() << format_number(r.t_start, kShownDigits) << " to "
+                 << format_number(r.t_reached, kShownDigits) << ", "
+                 << method_description(r.settings)
+                 << (r.failure ? (r.interrupted ? ", interrupted" : ", failed") : "");
       if (!r.changed.empty()) s_.out() << "; " << join(r.changed, ", ");
       s_.out() << (run.number == s_.runs().back().number ? "  (latest)" : "") << '\n';
     }
+    return;
+  }
+  if (cmd_.args.size() == 1 && ast::lower(word(0)) == "linear") {
+    disp_linear();
     return;
   }
   if (cmd_.args.size() == 1 && ast::lower(word(0)) == "events") {
@@ -107,6 +116,15 @@ void CommandRunner::export_results() {
   const std::string file = word(0);
   std::vector<int> columns;
   for (size_t i = 1; i < cmd_.args.size(); ++i) {
+    if (!r->analysis.empty()) {  // a linear analysis: its columns are no model variables
+      const int c = r->column_of(word(i));
+      if (c == -1)
+        fail_arg(i, "the last run (" + r->analysis + ") has no column '" + word(i) + "'" +
+                        did_you_mean(word(i), r->names) + "; its columns: " + r->time_name + " " +
+                        join(r->names, " "));
+      if (c != Results::kTimeColumn) columns.push_back(c);
+      continue;
+    }
     const int v = variable_or_time(i);
     if (v == kTime) continue;  // always the first column
     int column = -1;
