@@ -106,8 +106,10 @@ def main():
     clyde, source = os.path.abspath(sys.argv[1]), sys.argv[2]
     work = tempfile.mkdtemp(prefix="clyde-scipy-")
     try:
-        for f in ("three_systems.t", "msd.t", "plant.t"):
+        for f in ("three_systems.t", "plant.t"):
             shutil.copy(os.path.join(source, f), work)
+        # The mass-spring-damper is the end-to-end cases' own.
+        shutil.copy(os.path.join(source, os.pardir, "e2e", "cases", "msd.t"), work)
         run = subprocess.run([clyde, "three_systems.t"], cwd=work, capture_output=True, text=True,
                              timeout=120)
         if run.returncode != 0:
