@@ -36,7 +36,7 @@ clyde_room(clyde_compile ${I}/compile
 clyde_room(clyde_solvers ${I}/solvers
            SOURCES solvers/integrator.cpp solvers/sundials_integrator.cpp
                    solvers/cvode_integrator.cpp solvers/arkode_integrator.cpp
-                   solvers/eigen_dense_solver.cpp
+                   solvers/eigen_dense_solver.cpp solvers/second_order_lu.cpp
            PUBLIC Eigen3::Eigen PRIVATE sundials_serial clyde_text)
 
 # A model run over time: the simulator, discrete events, results.

@@ -1,7 +1,8 @@
 // CVODE behind the Integrator interface: creating and configuring the solver
 // (BDF or Adams; Newton with the problem's own Jacobian where it offers one,
 // banded and factored by SUNDIALS' band solver where its band is narrow,
-// else dense and factored by Eigen, or with CVODE's difference quotients;
+// else dense and factored by Eigen (through the half-size Schur complement
+// for a second-order system), or with CVODE's difference quotients;
 // tolerances, roots) and the hooks the shared SundialsIntegrator logic calls.
 #include "interpreter/solvers/cvode_integrator.hpp"
 
@@ -54,13 +55,22 @@ class CvodeIntegrator final : public sundials::SundialsIntegrator {
     } else {
       jacobian_.reset(SUNDenseMatrix(n_states, n_states, ctx_.get()));
       if (!jacobian_) throw std::runtime_error("cannot allocate the Jacobian");
-      linear_solver_.reset(sundials::make_eigen_dense_solver(n_states, ctx_.get()));
+      // With the problem's own Jacobian the second-order solver factors
+      // I - gamma J from J itself, its Schur complement where states are
+      // positions of velocities (second_order_lu.hpp).
+      second_order_ = offer.available && settings.second_order_newton;
+      linear_solver_.reset(second_order_
+                               ? sundials::make_second_order_solver(n_states, ctx_.get())
+                               : sundials::make_eigen_dense_solver(n_states, ctx_.get()));
     }
     if (!linear_solver_) throw std::runtime_error("cannot create the linear solver");
     check_setup(CVodeSetLinearSolver(m, linear_solver_.get(), jacobian_.get()),
                 "CVodeSetLinearSolver");
     own_jacobian_ = offer.available;
-    if (own_jacobian_) check_setup(CVodeSetJacFn(m, jacobian_callback), "CVodeSetJacFn");
+    if (second_order_)
+      check_setup(CVodeSetLinSysFn(m, linear_system_callback), "CVodeSetLinSysFn");
+    else if (own_jacobian_)
+      check_setup(CVodeSetJacFn(m, jacobian_callback), "CVodeSetJacFn");
 
     // SUNDIALS reads 0 as "the default, 500"; ours means no limit.
     long max_steps = settings.max_steps > 0 ? settings.max_steps : -1;
@@ -81,9 +91,13 @@ class CvodeIntegrator final : public sundials::SundialsIntegrator {
     return t;
   }
   std::string jacobian_kind() const override {
-    const std::string layout =
+    std::string layout =
         band_ ? "band (lower " + std::to_string(lower_) + ", upper " + std::to_string(upper_) + ")"
               : "dense";
+    if (second_order_) {
+      const std::string solved = sundials::describe_eigen_dense_solver(linear_solver_.get());
+      if (!solved.empty()) layout += ", " + solved;
+    }
     if (!own_jacobian_) return "difference quotients, " + layout;
     const std::string how = problem_.jacobian_method();
     return (how.empty() ? "the problem's own" : how) + ", " + layout;
@@ -116,8 +130,35 @@ class CvodeIntegrator final : public sundials::SundialsIntegrator {
     }
   }
 
+  // CVLsLinSysFn for the second-order solver: CVODE's matrix keeps df/dy,
+  // evaluated again only when CVODE asks (!jok: a new step count since the
+  // last, or Newton failing), and the solver gets gamma to form
+  // I - gamma J itself.
+  static int linear_system_callback(double t, N_Vector y, N_Vector /*fy*/, SUNMatrix A,
+                                    sunbooleantype jok, sunbooleantype* jcur, double gamma,
+                                    void* self, N_Vector, N_Vector, N_Vector) {
+    auto* me = static_cast<CvodeIntegrator*>(self);
+    sundials::set_newton_gamma(me->linear_solver_.get(), gamma);
+    if (jok) {
+      *jcur = SUNFALSE;
+      return 0;
+    }
+    *jcur = SUNTRUE;
+    ++me->jacobians_;
+    SUNMatZero(A);
+    try {
+      return me->problem_.jacobian(
+          t, N_VGetArrayPointer(y), {SUNDenseMatrix_Data(A), 0, SUNDenseMatrix_Rows(A), -1, -1});
+    } catch (const std::exception&) {
+      return -1;
+    }
+  }
+
   // ReInit keeps the options, the linear solver and the root functions.
-  int reinit(double t0) override { return CVodeReInit(mem_.get(), t0, y_.get()); }
+  int reinit(double t0) override {
+    jacobians_ = 0;  // banked with CVODE's counters, which ReInit zeroes
+    return CVodeReInit(mem_.get(), t0, y_.get());
+  }
   int set_stop_time(double tstop) override {
     return CVodeSetStopTime(mem_.get(), tstop);
   }
@@ -139,7 +180,11 @@ class CvodeIntegrator final : public sundials::SundialsIntegrator {
     CVodeGetNumErrTestFails(m, &c.error_test_failures);
     CVodeGetNumNonlinSolvConvFails(m, &c.nonlinear_failures);
     CVodeGetLastStep(m, &c.last_step);
-    CVodeGetNumJacEvals(m, &c.jacobian_evals);
+    // CVODE counts the Jacobians it asked its own linear-system function for.
+    if (second_order_)
+      c.jacobian_evals = jacobians_;
+    else
+      CVodeGetNumJacEvals(m, &c.jacobian_evals);
     return c;
   }
 
@@ -153,7 +198,8 @@ class CvodeIntegrator final : public sundials::SundialsIntegrator {
 
   // Declared after the base's context and vector, so destroyed before them;
   // the solver memory goes first, then the linear solver it used.
-  bool band_ = false, own_jacobian_ = false;
+  bool band_ = false, own_jacobian_ = false, second_order_ = false;
+  long jacobians_ = 0;  // by linear_system_callback since the last ReInit
   int lower_ = 0, upper_ = 0;
   sundials::Matrix jacobian_;
   sundials::LinearSolver linear_solver_;

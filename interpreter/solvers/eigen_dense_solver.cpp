@@ -6,13 +6,18 @@
 #include <Eigen/Dense>
 #include <new>
 
+#include "interpreter/solvers/second_order_lu.hpp"
+
 namespace clyde::interp::sundials {
 
 namespace {
 
 struct Content {
-  explicit Content(int n) : lu(n) {}
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  Content(int n, bool second_order) : lu(second_order ? 0 : n), second_order(second_order) {}
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu;  // when !second_order
+  SecondOrderLu structured;                 // when second_order
+  bool second_order;
+  double gamma = 0;  // of the next setup, when second_order
   sunindextype last_flag = 0;
 };
 
@@ -35,6 +40,14 @@ int initialize(SUNLinearSolver s) {
 
 int setup(SUNLinearSolver s, SUNMatrix a) {
   Content& c = content(s);
+  c.last_flag = SUNLS_SUCCESS;
+  if (c.second_order) {
+    long column = 0;
+    if (c.structured.factor(dense(a), c.gamma, column) == SecondOrderLu::Status::Ok)
+      return SUNLS_SUCCESS;
+    c.last_flag = column;
+    return SUNLS_LUFACT_FAIL;
+  }
   c.lu.compute(dense(a));
   // A zero pivot is a singular matrix: recoverable, the integrator retries
   // with a smaller step (SUNDIALS reports the column, from 1).
@@ -50,7 +63,11 @@ int setup(SUNLinearSolver s, SUNMatrix a) {
 }
 
 int solve(SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, double) {
-  vector(x) = content(s).lu.solve(vector(b));
+  Content& c = content(s);
+  if (c.second_order)
+    c.structured.solve(N_VGetArrayPointer(b), N_VGetArrayPointer(x));
+  else
+    vector(x) = c.lu.solve(vector(b));
   content(s).last_flag = SUNLS_SUCCESS;
   return SUNLS_SUCCESS;
 }
@@ -67,10 +84,10 @@ int free_solver(SUNLinearSolver s) {
 
 }  // namespace
 
-SUNLinearSolver make_eigen_dense_solver(int n, SUNContext ctx) {
+static SUNLinearSolver make_solver(int n, SUNContext ctx, bool second_order) {
   SUNLinearSolver s = SUNLinSolNewEmpty(ctx);
   if (!s) return nullptr;
-  s->content = new (std::nothrow) Content(n);
+  s->content = new (std::nothrow) Content(n, second_order);
   if (!s->content) {
     SUNLinSolFreeEmpty(s);
     return nullptr;
@@ -83,6 +100,17 @@ SUNLinearSolver make_eigen_dense_solver(int n, SUNContext ctx) {
   s->ops->lastflag = last_flag;
   s->ops->free = free_solver;
   return s;
+}
+
+SUNLinearSolver make_eigen_dense_solver(int n, SUNContext ctx) { return make_solver(n, ctx, false); }
+
+SUNLinearSolver make_second_order_solver(int n, SUNContext ctx) { return make_solver(n, ctx, true); }
+
+void set_newton_gamma(SUNLinearSolver s, double gamma) { content(s).gamma = gamma; }
+
+std::string describe_eigen_dense_solver(SUNLinearSolver s) {
+  const Content& c = content(s);
+  return c.second_order ? c.structured.describe() : "";
 }
 
 }  // namespace clyde::interp::sundials

@@ -33,6 +33,11 @@ struct SolverSettings {
   // where it offers one (OdeProblem::jacobian_offer), banded where its band
   // is narrow; false: SUNDIALS' dense difference quotients (for comparison).
   bool problem_jacobian = true;
+  // Dense Newton matrices: eliminate the states whose derivative depends on
+  // one other state only (a mechanical model's positions, q' = v) and factor
+  // the half-size Schur complement (second_order_lu.hpp); false: the whole
+  // LU (for comparison).
+  bool second_order_newton = true;
 };
 
 struct SolverStats {
@@ -43,8 +48,9 @@ struct SolverStats {
   long restarts = 0;             // start() calls after the first
   double last_step = 0;          // size of the last successful step
   long jacobian_evals = 0;       // Newton Jacobians formed (implicit methods)
-  // How they were formed: "automatic differentiation of the tapes, dense",
-  // "difference quotients, dense", "" for explicit methods.
+  // How they were formed and solved: "automatic differentiation of the
+  // tapes, dense", "difference quotients, dense, LU of the 65-state Schur
+  // complement (65 eliminated)", "" for explicit methods.
   std::string jacobian;
 };
 

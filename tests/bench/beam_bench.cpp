@@ -98,7 +98,8 @@ void BM_BeamDampedBdf(benchmark::State& st) {
 // The same through the simulator, choosing the Newton matrix: range(2) = 1
 // the model's own Jacobian (automatic differentiation of the tapes, the
 // block's units differenced or its own), 0 CVODE's difference quotients
-// (as before it existed).
+// (as before it existed); range(3) = 1 the Newton systems solved through
+// the half-size Schur complement (second_order_lu.hpp), 0 the whole LU.
 void BM_BeamDampedBdfJacobian(benchmark::State& st) {
   const int n = static_cast<int>(st.range(0));
   Beam beam(n, "bdf");
@@ -108,6 +109,7 @@ void BM_BeamDampedBdfJacobian(benchmark::State& st) {
   s.method = interp::Method::Bdf;
   s.rtol = s.atol = 1e-8;
   s.problem_jacobian = st.range(2) != 0;
+  s.second_order_newton = st.range(3) != 0;
   interp::Simulator sim(m, s);
   interp::RunRequest req{.t0 = 0, .t1 = 1, .dt = 0.001};
   long steps = 0, evals = 0, jacobians = 0;
@@ -131,8 +133,12 @@ void BM_BeamDampedBdfJacobian(benchmark::State& st) {
   st.SetLabel(how);
 }
 BENCHMARK(BM_BeamDampedBdfJacobian)
-    ->Args({64, 4, 0})
-    ->Args({64, 4, 1})
+    ->Args({16, 4, 1, 0})
+    ->Args({16, 4, 1, 1})
+    ->Args({64, 4, 0, 0})
+    ->Args({64, 4, 1, 0})
+    ->Args({64, 4, 0, 1})
+    ->Args({64, 4, 1, 1})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime();
 
@@ -143,17 +149,20 @@ BENCHMARK(BM_BeamDampedBdf)
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime();
 
-// `beam_bench --count dq|ad RUNS`: RUNS simulated seconds of the 64-part
-// beam with eta = 1e-4 s under bdf, with CVODE's difference quotients or
-// the model's Jacobian, and nothing else, for callgrind's instruction counts.
-int count(const std::string& which, int runs) {
-  if (which != "dq" && which != "ad") return 2;
-  Beam beam(64, "bdf");
+// `beam_bench --count CASE RUNS [PARTS]`: RUNS simulated seconds of the
+// PARTS-part beam (64) with eta = 1e-4 s under bdf, with CVODE's difference
+// quotients (dq) or the model's Jacobian (ad), the Newton systems solved
+// through the Schur complement, or by the whole LU (dq-whole, ad-whole),
+// and nothing else, for callgrind's instruction counts.
+int count(const std::string& which, int runs, int parts) {
+  if (which != "dq" && which != "ad" && which != "dq-whole" && which != "ad-whole") return 2;
+  Beam beam(parts, "bdf");
   beam.command("par eta: 1e-4");
   interp::SolverSettings s;
   s.method = interp::Method::Bdf;
   s.rtol = s.atol = 1e-8;
-  s.problem_jacobian = which == "ad";
+  s.problem_jacobian = which.starts_with("ad");
+  s.second_order_newton = !which.ends_with("-whole");
   interp::Simulator sim(*beam.session.model(), s);
   const interp::RunRequest req{.t0 = 0, .t1 = 1, .dt = 0.001};
   CALLGRIND_TOGGLE_COLLECT;
@@ -169,7 +178,8 @@ int count(const std::string& which, int runs) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc == 4 && std::string(argv[1]) == "--count") return count(argv[2], std::atoi(argv[3]));
+  if ((argc == 4 || argc == 5) && std::string(argv[1]) == "--count")
+    return count(argv[2], std::atoi(argv[3]), argc == 5 ? std::atoi(argv[4]) : 64);
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

@@ -117,8 +117,10 @@ BENCHMARK(BM_SimulateHandCoded)->Unit(benchmark::kMillisecond);
 // CVODE's difference quotients (parsed, as before; the hand-coded model has
 // no other).
 template <typename Ode>
-void simulate_bdf(benchmark::State& st, Ode& ode, bool problem_jacobian) {
+void simulate_bdf(benchmark::State& st, Ode& ode, bool problem_jacobian,
+                  bool second_order = true) {
   interp::SolverSettings s;
+  s.second_order_newton = second_order;
   s.method = interp::Method::Bdf;
   s.rtol = 1e-10;
   s.atol = 1e-10;
@@ -146,6 +148,14 @@ void BM_BdfInterpretedAd(benchmark::State& st) {
   simulate_bdf(st, ode, true);
 }
 BENCHMARK(BM_BdfInterpretedAd)->Unit(benchmark::kMillisecond);
+
+// As BM_BdfInterpretedAd with the whole 6 x 6 LU instead of the Schur
+// complement of the velocities' three (the baseline of second_order_lu).
+void BM_BdfInterpretedAdWhole(benchmark::State& st) {
+  interp::ModelOde ode(*arm().session.model(), arm().state);
+  simulate_bdf(st, ode, true, false);
+}
+BENCHMARK(BM_BdfInterpretedAdWhole)->Unit(benchmark::kMillisecond);
 
 void BM_BdfInterpretedDq(benchmark::State& st) {
   interp::ModelOde ode(*arm().session.model(), arm().state);
@@ -191,17 +201,20 @@ class RatioReporter : public benchmark::ConsoleReporter {
 }  // namespace
 
 // `three_link_bench --count CASE RUNS`: RUNS simulations of one BDF case
-// (bdf-ad, bdf-dq, bdf-hand) and nothing else, for counting instructions
+// (bdf-ad, bdf-dq, bdf-hand; bdf-ad-whole: bdf-ad with the whole LU, not
+// the Schur complement) and nothing else, for counting instructions
 // under callgrind (deterministic, unlike time on a shared machine).
 int count(const std::string& which, int runs) {
   interp::SolverSettings s;
   s.method = interp::Method::Bdf;
   s.rtol = s.atol = 1e-10;
-  s.problem_jacobian = which == "bdf-ad";
+  s.problem_jacobian = which == "bdf-ad" || which == "bdf-ad-whole";
+  s.second_order_newton = which != "bdf-ad-whole";
   interp::ModelOde parsed(*arm().session.model(), arm().state);
   HandCodedOde hand;
   interp::OdeProblem& ode = which == "bdf-hand" ? static_cast<interp::OdeProblem&>(hand) : parsed;
-  if (which != "bdf-ad" && which != "bdf-dq" && which != "bdf-hand") return 2;
+  if (which != "bdf-ad" && which != "bdf-dq" && which != "bdf-hand" && which != "bdf-ad-whole")
+    return 2;
   CALLGRIND_TOGGLE_COLLECT;
   for (int r = 0; r < runs; ++r) {
     double y[6] = {0, 0, 0, 0, 0, 0};
@@ -228,5 +241,6 @@ int main(int argc, char** argv) {
   ratio("BM_SimulateInterpreted", "BM_SimulateHandCoded");
   ratio("BM_BdfInterpretedAd", "BM_BdfHandCoded");
   ratio("BM_BdfInterpretedDq", "BM_BdfHandCoded");
+  ratio("BM_BdfInterpretedAd", "BM_BdfInterpretedAdWhole");
   benchmark::Shutdown();
 }

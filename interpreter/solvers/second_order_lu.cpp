@@ -1,0 +1,142 @@
+#include "interpreter/solvers/second_order_lu.hpp"
+
+namespace clyde::interp {
+
+SecondOrderRows find_second_order_rows(const Eigen::Ref<const Eigen::MatrixXd>& m) {
+  const int n = static_cast<int>(m.rows());
+  // Non-zeros of each row and the column of the last one, counted column by
+  // column (the storage order); a row with its own column is first order.
+  std::vector<int> count(static_cast<size_t>(n), 0), column(static_cast<size_t>(n), -1);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      if (m(i, j) != 0) {
+        ++count[static_cast<size_t>(i)];
+        column[static_cast<size_t>(i)] = j;
+      }
+  SecondOrderRows found;
+  std::vector<char> eliminated(static_cast<size_t>(n), 0), partner(static_cast<size_t>(n), 0);
+  for (int i = 0; i < n; ++i) {
+    const auto u = static_cast<size_t>(i);
+    if (count[u] != 1 || column[u] == i || partner[u]) continue;  // a partner stays in W
+    const auto v = static_cast<size_t>(column[u]);
+    if (eliminated[v]) continue;
+    eliminated[u] = 1;
+    partner[v] = 1;
+    found.rows.push_back(i);
+    found.partners.push_back(column[u]);
+  }
+  return found;
+}
+
+void SecondOrderLu::set_rows(SecondOrderRows rows, int n) {
+  rows_ = std::move(rows);
+  n_ = n;
+  kept_.clear();
+  kept_index_.assign(static_cast<size_t>(n), -1);
+  std::vector<char> eliminated(static_cast<size_t>(n), 0);
+  for (int p : rows_.rows) eliminated[static_cast<size_t>(p)] = 1;
+  for (int i = 0; i < n; ++i)
+    if (!eliminated[static_cast<size_t>(i)]) {
+      kept_index_[static_cast<size_t>(i)] = static_cast<int>(kept_.size());
+      kept_.push_back(i);
+    }
+  const auto k = static_cast<Eigen::Index>(rows_.rows.size());
+  const auto w = static_cast<Eigen::Index>(kept_.size());
+  coupling_.resize(k);
+  schur_.resize(w, w);
+  eliminated_columns_.resize(w, k);
+  r_.resize(w);
+  b_eliminated_.resize(k);
+  x_kept_.resize(w);
+}
+
+bool SecondOrderLu::pattern_holds(const Eigen::Ref<const Eigen::MatrixXd>& j) const {
+  if (j.rows() != n_) return false;
+  for (size_t k = 0; k < rows_.rows.size(); ++k) {
+    const int p = rows_.rows[k], v = rows_.partners[k];
+    for (int c = 0; c < n_; ++c)
+      if (c != v && j(p, c) != 0) return false;
+  }
+  return true;
+}
+
+SecondOrderLu::Status SecondOrderLu::factor(const Eigen::Ref<const Eigen::MatrixXd>& jacobian,
+                                            double gamma, long& singular_column) {
+  const Eigen::Ref<const Eigen::MatrixXd>& J = jacobian;
+  // The rows are found once, in the first matrix; the pattern of df/dy is
+  // the model's, so later matrices only need it confirmed.
+  if (!detected_) {
+    set_rows(find_second_order_rows(J), static_cast<int>(J.rows()));
+    detected_ = true;
+  }
+  structured_now_ = !rows_.empty() && pattern_holds(J);
+  if (!structured_now_) {
+    ++whole_count_;
+    whole_ = -gamma * J;
+    whole_.diagonal().array() += 1;
+    whole_lu_.compute(whole_);
+    const auto u = whole_lu_.matrixLU().diagonal();
+    for (Eigen::Index j = 0; j < u.size(); ++j)
+      if (u(j) == 0) {
+        singular_column = j + 1;
+        return Status::Singular;
+      }
+    return Status::Ok;
+  }
+  ++structured_;
+  const auto w = static_cast<Eigen::Index>(kept_.size());
+  // S = M_WW - M_WP M_PW, with M = I - gamma J.
+  for (Eigen::Index c = 0; c < w; ++c) {
+    const int col = kept_[static_cast<size_t>(c)];
+    for (Eigen::Index r = 0; r < w; ++r) schur_(r, c) = -gamma * J(kept_[static_cast<size_t>(r)], col);
+    schur_(c, c) += 1;
+  }
+  for (size_t k = 0; k < rows_.rows.size(); ++k) {
+    const int p = rows_.rows[k], v = rows_.partners[k];
+    const auto e = static_cast<Eigen::Index>(k);
+    coupling_(e) = -gamma * J(p, v);
+    for (Eigen::Index r = 0; r < w; ++r)
+      eliminated_columns_(r, e) = -gamma * J(kept_[static_cast<size_t>(r)], p);
+    // Row p's one entry outside P is in column v.
+    schur_.col(kept_index_[static_cast<size_t>(v)]) -= eliminated_columns_.col(e) * coupling_(e);
+  }
+  schur_lu_.compute(schur_);
+  const auto u = schur_lu_.matrixLU().diagonal();
+  for (Eigen::Index j = 0; j < u.size(); ++j)
+    if (u(j) == 0) {
+      singular_column = kept_[static_cast<size_t>(j)] + 1;
+      return Status::Singular;
+    }
+  return Status::Ok;
+}
+
+void SecondOrderLu::solve(const double* b, double* x) const {
+  if (!structured_now_) {
+    const auto n = static_cast<Eigen::Index>(whole_lu_.rows());
+    Eigen::Map<Eigen::VectorXd>(x, n) = whole_lu_.solve(Eigen::Map<const Eigen::VectorXd>(b, n));
+    return;
+  }
+  const auto w = static_cast<Eigen::Index>(kept_.size());
+  // r = b_W - M_WP b_P
+  for (Eigen::Index r = 0; r < w; ++r) r_(r) = b[kept_[static_cast<size_t>(r)]];
+  for (size_t k = 0; k < rows_.rows.size(); ++k) b_eliminated_(static_cast<Eigen::Index>(k)) = b[rows_.rows[k]];
+  r_.noalias() -= eliminated_columns_ * b_eliminated_;
+  x_kept_ = schur_lu_.solve(r_);
+  for (Eigen::Index r = 0; r < w; ++r) x[kept_[static_cast<size_t>(r)]] = x_kept_(r);
+  // x_p = b_p - M_pv x_v
+  for (size_t k = 0; k < rows_.rows.size(); ++k)
+    x[rows_.rows[k]] = b_eliminated_(static_cast<Eigen::Index>(k)) -
+                       coupling_(static_cast<Eigen::Index>(k)) * x[rows_.partners[k]];
+}
+
+std::string SecondOrderLu::describe() const {
+  if (structured_ == 0) return "";
+  std::string s = "LU of the " + std::to_string(kept_.size()) + "-state Schur complement (" +
+                  std::to_string(rows_.rows.size()) + " eliminated)";
+  if (whole_count_ > 0)
+    s += "; " + std::to_string(whole_count_) + " of " + std::to_string(whole_count_ + structured_) +
+         " factorisations whole";
+  return s;
+}
+
+}  // namespace clyde::interp
