@@ -101,7 +101,7 @@ if(CLYDE_BENCH)
   # against hand-coded) and 1.1 (beam against difference quotients).
   add_test(NAME bench.jacobian_instructions
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/bench/jacobian_instructions.sh
-                   $<TARGET_FILE:three_link_bench> $<TARGET_FILE:beam_bench> 1.25 1.1)
+                   $<TARGET_FILE:three_link_bench> $<TARGET_FILE:beam_bench> 1.25 1.1 0.5)
   set_tests_properties(bench.jacobian_instructions PROPERTIES LABELS bench SKIP_RETURN_CODE 77)
   # Fails when set-up or disp grows faster than linearly in the model.
   add_executable(model_size_bench bench/model_size_bench.cpp blocks/support/random_chain.cpp)

@@ -72,6 +72,9 @@ class CvodeIntegrator final : public sundials::SundialsIntegrator {
     else if (own_jacobian_)
       check_setup(CVodeSetJacFn(m, jacobian_callback), "CVodeSetJacFn");
 
+    if (settings.jacobian_max_steps > 0)
+      check_setup(CVodeSetJacEvalFrequency(m, settings.jacobian_max_steps),
+                  "CVodeSetJacEvalFrequency");
     // SUNDIALS reads 0 as "the default, 500"; ours means no limit.
     long max_steps = settings.max_steps > 0 ? settings.max_steps : -1;
     check_setup(CVodeSetMaxNumSteps(m, max_steps), "CVodeSetMaxNumSteps");

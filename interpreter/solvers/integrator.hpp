@@ -38,6 +38,13 @@ struct SolverSettings {
   // the half-size Schur complement (second_order_lu.hpp); false: the whole
   // LU (for comparison).
   bool second_order_newton = true;
+  // Implicit methods: steps at most between Newton Jacobians (CVODE's msbj;
+  // it evaluates one sooner when Newton fails to converge). CVODE's default
+  // is 51; a Jacobian costs about one right-hand side a state, and with the
+  // factorisation cheap (second_order_newton) refactoring I - gamma J with
+  // an older J pays: the 64-part spring beam under bdf ran in 0.65 of the
+  // instructions at 200 than at 51, 200 to 300 being the best.
+  long jacobian_max_steps = 200;
 };
 
 struct SolverStats {

@@ -99,7 +99,9 @@ void BM_BeamDampedBdf(benchmark::State& st) {
 // the model's own Jacobian (automatic differentiation of the tapes, the
 // block's units differenced or its own), 0 CVODE's difference quotients
 // (as before it existed); range(3) = 1 the Newton systems solved through
-// the half-size Schur complement (second_order_lu.hpp), 0 the whole LU.
+// the half-size Schur complement (second_order_lu.hpp), 0 the whole LU;
+// range(4) at most so many steps between Jacobians (51: CVODE's default,
+// used before the Schur complement).
 void BM_BeamDampedBdfJacobian(benchmark::State& st) {
   const int n = static_cast<int>(st.range(0));
   Beam beam(n, "bdf");
@@ -110,6 +112,7 @@ void BM_BeamDampedBdfJacobian(benchmark::State& st) {
   s.rtol = s.atol = 1e-8;
   s.problem_jacobian = st.range(2) != 0;
   s.second_order_newton = st.range(3) != 0;
+  s.jacobian_max_steps = st.range(4);
   interp::Simulator sim(m, s);
   interp::RunRequest req{.t0 = 0, .t1 = 1, .dt = 0.001};
   long steps = 0, evals = 0, jacobians = 0;
@@ -133,12 +136,14 @@ void BM_BeamDampedBdfJacobian(benchmark::State& st) {
   st.SetLabel(how);
 }
 BENCHMARK(BM_BeamDampedBdfJacobian)
-    ->Args({16, 4, 1, 0})
-    ->Args({16, 4, 1, 1})
-    ->Args({64, 4, 0, 0})
-    ->Args({64, 4, 1, 0})
-    ->Args({64, 4, 0, 1})
-    ->Args({64, 4, 1, 1})
+    ->Args({16, 4, 1, 0, 51})
+    ->Args({16, 4, 1, 1, 51})
+    ->Args({16, 4, 1, 1, 200})
+    ->Args({64, 4, 0, 0, 51})
+    ->Args({64, 4, 1, 0, 51})
+    ->Args({64, 4, 1, 0, 200})
+    ->Args({64, 4, 1, 1, 51})
+    ->Args({64, 4, 1, 1, 200})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime();
 
@@ -151,11 +156,15 @@ BENCHMARK(BM_BeamDampedBdf)
 
 // `beam_bench --count CASE RUNS [PARTS]`: RUNS simulated seconds of the
 // PARTS-part beam (64) with eta = 1e-4 s under bdf, with CVODE's difference
-// quotients (dq) or the model's Jacobian (ad), the Newton systems solved
-// through the Schur complement, or by the whole LU (dq-whole, ad-whole),
-// and nothing else, for callgrind's instruction counts.
+// quotients (dq) or the model's Jacobian (ad), with the defaults (the
+// Newton systems through the Schur complement, at most 200 steps between
+// Jacobians), or as before them (-whole: the whole LU, CVODE's 51 steps),
+// or with the Schur complement and 51 steps (-51), and nothing else, for
+// callgrind's instruction counts.
 int count(const std::string& which, int runs, int parts) {
-  if (which != "dq" && which != "ad" && which != "dq-whole" && which != "ad-whole") return 2;
+  if (which != "dq" && which != "ad" && which != "dq-whole" && which != "ad-whole" &&
+      which != "ad-51")
+    return 2;
   Beam beam(parts, "bdf");
   beam.command("par eta: 1e-4");
   interp::SolverSettings s;
@@ -163,6 +172,7 @@ int count(const std::string& which, int runs, int parts) {
   s.rtol = s.atol = 1e-8;
   s.problem_jacobian = which.starts_with("ad");
   s.second_order_newton = !which.ends_with("-whole");
+  if (which.ends_with("-whole") || which.ends_with("-51")) s.jacobian_max_steps = 51;
   interp::Simulator sim(*beam.session.model(), s);
   const interp::RunRequest req{.t0 = 0, .t1 = 1, .dt = 0.001};
   CALLGRIND_TOGGLE_COLLECT;

@@ -7,14 +7,19 @@
 #                     hand-coded C++ (difference quotients), BDF at 1e-10
 #   arm dq / hand     the same parsed arm with difference quotients
 #   beam ad / dq      springbeam(64), eta = 1e-4 s, one simulated second
-# Usage: jacobian_instructions.sh THREE_LINK_BENCH BEAM_BENCH [MAX_ARM MAX_BEAM]
-# Exits 1 when arm ad / hand or beam ad / dq exceeds its bound; skips (77)
-# without valgrind.
+# and the Newton systems through the half-size Schur complement with at most
+# 200 steps between Jacobians (the defaults) against the whole LU with
+# CVODE's 51 (as before), and with the Schur complement alone at 51:
+#   arm ad / ad-whole, beam ad / ad-whole, beam ad-51 / ad-whole
+# Usage: jacobian_instructions.sh THREE_LINK_BENCH BEAM_BENCH [MAX_ARM MAX_BEAM [MAX_SCHUR]]
+# Exits 1 when arm ad / hand, beam ad / dq or beam ad / ad-whole exceeds its
+# bound; skips (77) without valgrind.
 set -eu
 arm_bench=$1
 beam_bench=$2
 max_arm=${3:-}
 max_beam=${4:-}
+max_schur=${5:-}
 command -v valgrind >/dev/null 2>&1 || { echo "valgrind not installed: skipped"; exit 77; }
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
@@ -31,16 +36,23 @@ total() {
 arm_ad=$(total "$arm_bench" bdf-ad 3)
 arm_dq=$(total "$arm_bench" bdf-dq 3)
 arm_hand=$(total "$arm_bench" bdf-hand 3)
+arm_whole=$(total "$arm_bench" bdf-ad-whole 3)
 beam_ad=$(total "$beam_bench" ad 1)
 beam_dq=$(total "$beam_bench" dq 1)
+beam_whole=$(total "$beam_bench" ad-whole 1)
+beam_51=$(total "$beam_bench" ad-51 1)
 echo "instructions:"
-echo "  arm, 3 runs of 10 s:  ad $arm_ad  dq $arm_dq  hand $arm_hand"
-echo "  beam, 1 s:            ad $beam_ad  dq $beam_dq"
+echo "  arm, 3 runs of 10 s:  ad $arm_ad  dq $arm_dq  hand $arm_hand  ad-whole $arm_whole"
+echo "  beam, 1 s:            ad $beam_ad  dq $beam_dq  ad-whole $beam_whole  ad-51 $beam_51"
 arm_ratio=$(echo "$arm_ad $arm_hand" | awk '{ printf "%.3f", $1 / $2 }')
 echo "arm ad / hand = $arm_ratio"
 echo "arm dq / hand = $(echo "$arm_dq $arm_hand" | awk '{ printf "%.3f", $1 / $2 }')"
 beam_ratio=$(echo "$beam_ad $beam_dq" | awk '{ printf "%.3f", $1 / $2 }')
 echo "beam ad / dq = $beam_ratio"
+echo "arm ad / ad-whole = $(echo "$arm_ad $arm_whole" | awk '{ printf "%.3f", $1 / $2 }')"
+schur_ratio=$(echo "$beam_ad $beam_whole" | awk '{ printf "%.3f", $1 / $2 }')
+echo "beam ad / ad-whole = $schur_ratio"
+echo "beam ad-51 / ad-whole = $(echo "$beam_51 $beam_whole" | awk '{ printf "%.3f", $1 / $2 }')"
 status=0
 if [ -n "$max_arm" ] && awk "BEGIN { exit !($arm_ratio > $max_arm) }"; then
   echo "arm ad / hand above $max_arm"
@@ -48,6 +60,10 @@ if [ -n "$max_arm" ] && awk "BEGIN { exit !($arm_ratio > $max_arm) }"; then
 fi
 if [ -n "$max_beam" ] && awk "BEGIN { exit !($beam_ratio > $max_beam) }"; then
   echo "beam ad / dq above $max_beam"
+  status=1
+fi
+if [ -n "$max_schur" ] && awk "BEGIN { exit !($schur_ratio > $max_schur) }"; then
+  echo "beam ad / ad-whole above $max_schur"
   status=1
 fi
 exit $status

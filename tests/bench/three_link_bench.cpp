@@ -121,6 +121,7 @@ void simulate_bdf(benchmark::State& st, Ode& ode, bool problem_jacobian,
                   bool second_order = true) {
   interp::SolverSettings s;
   s.second_order_newton = second_order;
+  if (!second_order) s.jacobian_max_steps = 51;  // CVODE's default, as before
   s.method = interp::Method::Bdf;
   s.rtol = 1e-10;
   s.atol = 1e-10;
@@ -150,7 +151,8 @@ void BM_BdfInterpretedAd(benchmark::State& st) {
 BENCHMARK(BM_BdfInterpretedAd)->Unit(benchmark::kMillisecond);
 
 // As BM_BdfInterpretedAd with the whole 6 x 6 LU instead of the Schur
-// complement of the velocities' three (the baseline of second_order_lu).
+// complement of the velocities' three and CVODE's 51 steps at most between
+// Jacobians (as before second_order_lu).
 void BM_BdfInterpretedAdWhole(benchmark::State& st) {
   interp::ModelOde ode(*arm().session.model(), arm().state);
   simulate_bdf(st, ode, true, false);
@@ -202,7 +204,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
 
 // `three_link_bench --count CASE RUNS`: RUNS simulations of one BDF case
 // (bdf-ad, bdf-dq, bdf-hand; bdf-ad-whole: bdf-ad with the whole LU, not
-// the Schur complement) and nothing else, for counting instructions
+// the Schur complement, and CVODE's 51 steps between Jacobians) and nothing else, for counting instructions
 // under callgrind (deterministic, unlike time on a shared machine).
 int count(const std::string& which, int runs) {
   interp::SolverSettings s;
@@ -210,6 +212,7 @@ int count(const std::string& which, int runs) {
   s.rtol = s.atol = 1e-10;
   s.problem_jacobian = which == "bdf-ad" || which == "bdf-ad-whole";
   s.second_order_newton = which != "bdf-ad-whole";
+  if (which == "bdf-ad-whole") s.jacobian_max_steps = 51;
   interp::ModelOde parsed(*arm().session.model(), arm().state);
   HandCodedOde hand;
   interp::OdeProblem& ode = which == "bdf-hand" ? static_cast<interp::OdeProblem&>(hand) : parsed;

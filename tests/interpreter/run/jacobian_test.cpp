@@ -220,7 +220,9 @@ TEST_F(Jacobian, CvodeWithTheTapesJacobianAgreesWithDifferenceQuotients) {
   const Solved dq = solve(*session().model(), false), ad = solve(*session().model(), true);
   for (size_t i = 0; i < dq.y.size(); ++i) EXPECT_NEAR(ad.y[i], dq.y[i], 1e-7);
   EXPECT_GT(ad.stats.jacobian_evals, 0);
-  EXPECT_EQ(ad.stats.jacobian, "automatic differentiation of the tapes, dense");
+  // dx = v: x is eliminated from the Newton systems (second_order_lu.hpp).
+  EXPECT_EQ(ad.stats.jacobian,
+            "automatic differentiation of the tapes, dense, LU of the 1-state Schur complement (1 eliminated)");
   EXPECT_EQ(dq.stats.jacobian, "difference quotients, dense");
 }
 
