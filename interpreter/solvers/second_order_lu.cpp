@@ -63,13 +63,15 @@ bool SecondOrderLu::pattern_holds(const Eigen::Ref<const Eigen::MatrixXd>& j) co
 SecondOrderLu::Status SecondOrderLu::factor(const Eigen::Ref<const Eigen::MatrixXd>& jacobian,
                                             double gamma, long& singular_column) {
   const Eigen::Ref<const Eigen::MatrixXd>& J = jacobian;
-  // The rows are found once, in the first matrix; the pattern of df/dy is
-  // the model's, so later matrices only need it confirmed.
-  if (!detected_) {
-    set_rows(find_second_order_rows(J), static_cast<int>(J.rows()));
-    detected_ = true;
-  }
+  // The pattern of df/dy is the model's, so the rows found in one matrix
+  // usually hold in the next; confirming them costs a pass over their rows.
+  // When they do not (an entry that was zero by chance at the first point),
+  // they are looked for again in this one.
   structured_now_ = !rows_.empty() && pattern_holds(J);
+  if (!structured_now_) {
+    set_rows(find_second_order_rows(J), static_cast<int>(J.rows()));
+    structured_now_ = !rows_.empty();
+  }
   if (!structured_now_) {
     ++whole_count_;
     whole_ = -gamma * J;
@@ -84,6 +86,8 @@ SecondOrderLu::Status SecondOrderLu::factor(const Eigen::Ref<const Eigen::Matrix
     return Status::Ok;
   }
   ++structured_;
+  described_kept_ = kept_.size();
+  described_rows_ = rows_.rows.size();
   const auto w = static_cast<Eigen::Index>(kept_.size());
   // S = M_WW - M_WP M_PW, with M = I - gamma J.
   for (Eigen::Index c = 0; c < w; ++c) {
@@ -131,8 +135,8 @@ void SecondOrderLu::solve(const double* b, double* x) const {
 
 std::string SecondOrderLu::describe() const {
   if (structured_ == 0) return "";
-  std::string s = "LU of the " + std::to_string(kept_.size()) + "-state Schur complement (" +
-                  std::to_string(rows_.rows.size()) + " eliminated)";
+  std::string s = "LU of the " + std::to_string(described_kept_) + "-state Schur complement (" +
+                  std::to_string(described_rows_) + " eliminated)";
   if (whole_count_ > 0)
     s += "; " + std::to_string(whole_count_) + " of " + std::to_string(whole_count_ + structured_) +
          " factorisations whole";

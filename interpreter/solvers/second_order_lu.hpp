@@ -15,8 +15,8 @@
 //   S = M_WW - M_WP M_PW   (M_PP = I, M_PW one entry a row)
 //   r = b_W  - M_WP b_P,
 // exact for whatever values J holds: only the pattern is assumed, and it is
-// checked at every factorisation (a row that gained a non-zero sends that
-// factorisation to the whole LU of M).
+// checked at every factorisation (when a row gained a non-zero the rows are
+// looked for again; with none left, the whole LU of M).
 #pragma once
 
 #include <string>
@@ -37,8 +37,8 @@ struct SecondOrderRows {
 };
 SecondOrderRows find_second_order_rows(const Eigen::Ref<const Eigen::MatrixXd>& m);
 
-// Factors M = I - gamma J by the Schur complement of the rows found in the
-// first J it is given (or by the whole LU when none are), and solves with it.
+// Factors M = I - gamma J by the Schur complement of the rows found in J
+// (kept while they hold; the whole LU when there are none), and solves.
 class SecondOrderLu {
  public:
   enum class Status { Ok, Singular };
@@ -55,14 +55,15 @@ class SecondOrderLu {
   long whole_factorisations() const { return whole_count_; }
   // What the factorisations did, for `disp solver`: "" when none used the
   // Schur complement, else e.g. "LU of the 65-state Schur complement (65
-  // eliminated)", and how many were whole if some were.
+  // eliminated)" (the last one's sizes), and how many were whole if some
+  // were.
   std::string describe() const;
 
  private:
   bool pattern_holds(const Eigen::Ref<const Eigen::MatrixXd>& j) const;
   void set_rows(SecondOrderRows rows, int n);
 
-  bool detected_ = false, structured_now_ = false;
+  bool structured_now_ = false;
   int n_ = 0;
   SecondOrderRows rows_;
   std::vector<int> kept_;                // W, ascending
@@ -73,6 +74,7 @@ class SecondOrderLu {
   Eigen::PartialPivLU<Eigen::MatrixXd> schur_lu_, whole_lu_;
   mutable Eigen::VectorXd r_, x_kept_, b_eliminated_;
   long structured_ = 0, whole_count_ = 0;
+  size_t described_kept_ = 0, described_rows_ = 0;  // of the last Schur complement
 };
 
 }  // namespace clyde::interp

@@ -119,23 +119,30 @@ TEST(SecondOrderLu, SolvesInPlace) {
   EXPECT_LT((b - whole).norm() / whole.norm(), 1e-12);
 }
 
-TEST(SecondOrderLu, AMatrixThatLostThePatternIsFactoredWhole) {
+TEST(SecondOrderLu, RowsThatLostThePatternAreLookedForAgain) {
   std::mt19937 rng(13);
   std::uniform_real_distribution<double> u(-1, 1);
   Eigen::MatrixXd J = jacobian(6, 0, rng);
   SecondOrderLu lu;
   long column = 0;
   ASSERT_EQ(lu.factor(J, 0.1, column), SecondOrderLu::Status::Ok);
-  // A position's row gains a second coupling.
+  EXPECT_EQ(lu.rows().rows.size(), 6u);
+  // A position's row gains a second coupling: the other five stay.
   const int p = lu.rows().rows[2];
   int j = 0;
   while (j == lu.rows().partners[2]) ++j;
   J(p, j) = 0.25;
   ASSERT_EQ(lu.factor(J, 0.1, column), SecondOrderLu::Status::Ok);
-  EXPECT_EQ(lu.whole_factorisations(), 1);
-  const Eigen::VectorXd b = Eigen::VectorXd::NullaryExpr(12, [&] { return u(rng); });
+  EXPECT_EQ(lu.rows().rows.size(), 5u);
+  Eigen::VectorXd b = Eigen::VectorXd::NullaryExpr(12, [&] { return u(rng); });
   EXPECT_LT(against_whole_lu(newton(J, 0.1), lu, b), 1e-12);
-  EXPECT_EQ(lu.describe(), "LU of the 6-state Schur complement (6 eliminated); 1 of 2 factorisations whole");
+  // Every row coupled: the whole LU.
+  const Eigen::MatrixXd dense = Eigen::MatrixXd::NullaryExpr(12, 12, [&] { return u(rng); });
+  ASSERT_EQ(lu.factor(dense, 0.1, column), SecondOrderLu::Status::Ok);
+  EXPECT_TRUE(lu.rows().empty());
+  EXPECT_EQ(lu.whole_factorisations(), 1);
+  EXPECT_LT(against_whole_lu(newton(dense, 0.1), lu, b), 1e-12);
+  EXPECT_EQ(lu.describe(), "LU of the 7-state Schur complement (5 eliminated); 1 of 3 factorisations whole");
 }
 
 TEST(SecondOrderLu, ReportsASingularSchurComplement) {
