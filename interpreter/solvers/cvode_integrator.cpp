@@ -134,9 +134,9 @@ class CvodeIntegrator final : public sundials::SundialsIntegrator {
   }
 
   // CVLsLinSysFn for the second-order solver: CVODE's matrix keeps df/dy,
-  // evaluated again only when CVODE asks (!jok: a new step count since the
-  // last, or Newton failing), and the solver gets gamma to form
-  // I - gamma J itself.
+  // evaluated again only when CVODE asks (!jok: at a (re)start, after
+  // jacobian_max_steps steps, or when Newton failed to converge), and the
+  // solver gets gamma to form I - gamma J itself.
   static int linear_system_callback(double t, N_Vector y, N_Vector /*fy*/, SUNMatrix A,
                                     sunbooleantype jok, sunbooleantype* jcur, double gamma,
                                     void* self, N_Vector, N_Vector, N_Vector) {
