@@ -5,7 +5,9 @@
 
 namespace clyde::blocks::beam {
 
-RitzModel::RitzModel(int n, const RitzBeam& beam) : beam_(beam), size_(n) {
+// The factorisation is sized here, not assigned later: moving an LDLT copies
+// its status flag, which Eigen leaves uninitialised until a compute().
+RitzModel::RitzModel(int n, const RitzBeam& beam) : beam_(beam), size_(n), ldlt_(n) {
   if (n < 2) throw std::invalid_argument("the Ritz model needs n >= 2");
   const int f = n - 1;  // the q's: powers 2..n
   // nu_j = int_0^L w (x/L)^j dx for j = 0..2n: every entry below is one.
@@ -31,7 +33,6 @@ RitzModel::RitzModel(int n, const RitzBeam& beam) : beam_(beam), size_(n) {
   }
   d_.resize(n, n);
   rhs_.resize(n);
-  ldlt_ = Eigen::LDLT<Eigen::MatrixXd>(n);
 }
 
 Eigen::MatrixXd RitzModel::mass_matrix(VectorIn z) const {
