@@ -1,6 +1,6 @@
 " Every figure and table of the thesis that Clyde reproduces, in one run:
 " writes out/thesis/*.csv and *.svg (copied to docs/figures/ for
-" docs/reproduction.md).
+" docs/reproduction.md): chapters 3, 4 and 5.
 MACRO all
 fig3_5
 fig3_6
@@ -12,5 +12,12 @@ fig3_11
 fig3_12
 fig3_13
 threelink_native
+ch4_table_4_2_2
+ch4_exact_g
+ch4_modal
+ch4_ritz
+ch4_springs
+ch4_experiment
 ch5
+ch5_fig5_1
 END
