@@ -6,13 +6,13 @@
 " pinned-free frequencies of eq. 4-18, omega = (n L)^2 sqrt(EI/rho)/L^2:
 " once with the thesis's rounded (n L)^2 = 15.4 and 50.0, once with
 " (beta L)^2 for the first two roots of tan(x) = tanh(x), 3.9266023120 and
-" 7.0685827500 (tests/thesis/chapter4_test.cpp finds them by bisection).
+" 7.0685827456 (tests/thesis/chapter4_test.cpp finds them by bisection).
 MACRO ch4_pz_case EI_value
 syst beam_exact
 par EI: EI_value
 write 'EI =' EI
 write 'eq. 4-18, (nL)^2 = 15.4, 50.0:' 15.4*sqrt(EI/rho)/L^2 50.0*sqrt(EI/rho)/L^2
-write 'eq. 4-18, pinned-free roots:' 3.9266023120^2*sqrt(EI/rho)/L^2 7.0685827500^2*sqrt(EI/rho)/L^2
+write 'eq. 4-18, pinned-free roots:' 3.9266023120^2*sqrt(EI/rho)/L^2 7.0685827456^2*sqrt(EI/rho)/L^2
 linearize tau -> thetatip
 write 'poles of G'
 poles 6
