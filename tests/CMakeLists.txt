@@ -116,6 +116,11 @@ if(CLYDE_BENCH)
   target_link_libraries(bode_bench PRIVATE clyde_session clyde_analysis benchmark::benchmark)
   add_test(NAME bench.bode COMMAND bode_bench --benchmark_min_time=0.01)
   set_tests_properties(bench.bode PROPERTIES LABELS bench)
+  # `linearize` of the 64-part spring beam against a difference Jacobian.
+  add_executable(linearize_bench bench/linearize_bench.cpp)
+  target_link_libraries(linearize_bench PRIVATE clyde_session clyde_analysis clyde_blocks benchmark::benchmark)
+  add_test(NAME bench.linearize COMMAND linearize_bench --benchmark_min_time=0.01)
+  set_tests_properties(bench.linearize PROPERTIES LABELS bench)
   # Fails when set-up or disp grows faster than linearly in the model.
   add_executable(model_size_bench bench/model_size_bench.cpp blocks/support/random_chain.cpp)
   target_link_libraries(model_size_bench PRIVATE clyde_session clyde_blocks clyde_test_tree
