@@ -303,6 +303,67 @@ TEST(Chapter4, TheCantileversModeShapes) {
   fs::remove_all(work);
 }
 
+TEST(Chapter4, ThePoleZeroMaps) {
+  // scripts/thesis/ch4_pzmaps turns Clyde's printed poles and zeros into
+  // CSV (kind, re, im) and draws them with gnuplot's markers.
+  const fs::path work = fs::temp_directory_path() / ("clyde-ch4-pzmaps-" + std::to_string(getpid()));
+  fs::create_directories(work);
+  ASSERT_EQ(run_process(work, {CLYDE_SOURCE_DIR "/scripts/thesis/ch4_pzmaps", CLYDE_BINARY}, "/dev/null",
+                        (work / "stdout.txt").string(), (work / "stderr.txt").string()),
+            0);
+  const double EI[] = {50, 100, 200, 300};
+  for (int fig = 3; fig <= 10; ++fig) {
+    const fs::path csv = work / "out/thesis" / ("fig4_" + std::to_string(fig) + ".csv");
+    EXPECT_TRUE(fs::exists(work / "out/thesis" / ("fig4_" + std::to_string(fig) + ".svg"))) << fig;
+    std::ifstream in(csv);
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line, "kind,re,im");
+    std::vector<double> pole_im, zero_re, zero_im;
+    while (std::getline(in, line)) {
+      std::stringstream s(line);
+      std::string kind, re, im;
+      std::getline(s, kind, ',');
+      std::getline(s, re, ',');
+      std::getline(s, im, ',');
+      if (kind == "pole") {
+        EXPECT_EQ(std::stod(re), 0) << line;
+        if (std::stod(im) > 0) pole_im.push_back(std::stod(im));
+      } else {
+        ASSERT_EQ(kind, "zero") << line;
+        if (std::stod(re) > 0) zero_re.push_back(std::stod(re));
+        if (std::stod(im) > 0) zero_im.push_back(std::stod(im));
+      }
+    }
+    const double e = EI[(fig - 3) % 4];
+    ASSERT_EQ(pole_im.size(), 4u) << fig;
+    for (int k = 0; k < 4; ++k) {
+      const double x = pinned_free(k + 1);
+      EXPECT_NEAR(pole_im[static_cast<size_t>(k)], x * x * std::sqrt(e), 1e-7 * x * x * std::sqrt(e));
+    }
+    if (fig <= 6) {  // G: real zeros
+      ASSERT_EQ(zero_re.size(), 4u) << fig;
+      EXPECT_TRUE(zero_im.empty());
+      for (int k = 0; k < 4; ++k) {
+        const double sigma = 2 * std::pow(real_zero(k + 1), 2) * std::sqrt(e);
+        EXPECT_NEAR(zero_re[static_cast<size_t>(k)], sigma, 1e-7 * sigma);
+      }
+    } else {  // G1: the clamped frequencies, interlaced with the poles
+      ASSERT_EQ(zero_im.size(), 4u) << fig;
+      EXPECT_TRUE(zero_re.empty());
+      for (int k = 0; k < 4; ++k) {
+        const double c = clamped_free(k + 1);
+        EXPECT_NEAR(zero_im[static_cast<size_t>(k)], c * c * std::sqrt(e), 1e-7 * c * c * std::sqrt(e));
+        EXPECT_LT(zero_im[static_cast<size_t>(k)], pole_im[static_cast<size_t>(k)]);
+        if (k > 0) {
+          EXPECT_GT(zero_im[static_cast<size_t>(k)], pole_im[static_cast<size_t>(k - 1)]);
+        }
+      }
+    }
+  }
+  fs::remove_all(work);
+}
+
 TEST(Chapter4, RitzLinearisationMatchesItsSmallAmplitudeSimulation) {
   // beam_ritz(6) on a hub of 0.1 kg m^2, linearised at rest; then released
   // from a tiny bend (q2 = 1e-6 m): the tip's frequency is the first
