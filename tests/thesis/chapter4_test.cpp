@@ -364,6 +364,31 @@ TEST(Chapter4, ThePoleZeroMaps) {
   fs::remove_all(work);
 }
 
+TEST(ThesisScripts, AllWritesEveryFigureTheReproductionPageShows) {
+  // all.t runs every script of chapters 3 to 5; each figure that
+  // docs/reproduction.md shows is in docs/figures and was written by the run
+  // (the pole-zero maps by ch4_pzmaps, checked above).
+  fs::path work;
+  run_script("all", work);
+  std::ifstream page(CLYDE_SOURCE_DIR "/docs/reproduction.md");
+  std::stringstream text;
+  text << page.rdbuf();
+  const std::string s = text.str();
+  int shown = 0;
+  for (size_t at = s.find("(figures/"); at != std::string::npos; at = s.find("(figures/", at + 1)) {
+    const size_t end = s.find(')', at);
+    const std::string file = s.substr(at + 9, end - at - 9);
+    EXPECT_TRUE(fs::exists(fs::path(CLYDE_SOURCE_DIR) / "docs/figures" / file)) << file;
+    const bool pzmap = file.rfind("fig4_", 0) == 0 && std::atoi(file.c_str() + 5) <= 10;
+    if (!pzmap) {
+      EXPECT_TRUE(fs::exists(work / "out/thesis" / file)) << file;
+    }
+    ++shown;
+  }
+  EXPECT_GT(shown, 40);
+  fs::remove_all(work);
+}
+
 TEST(Chapter4, RitzLinearisationMatchesItsSmallAmplitudeSimulation) {
   // beam_ritz(6) on a hub of 0.1 kg m^2, linearised at rest; then released
   // from a tiny bend (q2 = 1e-6 m): the tip's frequency is the first
