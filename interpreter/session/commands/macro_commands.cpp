@@ -24,8 +24,8 @@ void CommandRunner::write() {
     const ast::WriteItem& item = items[i];
     std::string text;
     switch (item.kind) {
-      case ast::WriteItem::Kind::Text:
-        text = item.text;
+      case ast::WriteItem::Kind::Text:  // $NAME substituted, as in every quoted string
+        text = i < cmd_.args.size() ? expand(i, item.text) : item.text;
         break;
       case ast::WriteItem::Kind::Word:
         text = i < cmd_.args.size() ? word(i) : item.text;
