@@ -1,5 +1,6 @@
 #include "interpreter/analysis/response_results.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "interpreter/analysis/bode.hpp"
@@ -41,6 +42,32 @@ Results bode_results(const LinearModel& lm, const std::vector<double>& omega,
   r.variables.assign(r.names.size(), -1);
   r.t_start = omega.empty() ? 0 : omega.front();
   r.t_end = r.t_reached = omega.empty() ? 0 : omega.back();
+  return r;
+}
+
+Results pole_zero_results(const std::vector<std::complex<double>>& poles,
+                          const std::vector<std::complex<double>>& zeros) {
+  struct Row {
+    double re, pole, zero;
+  };
+  const double gap = std::nan("");
+  std::vector<Row> rows;
+  const auto plain = [](double v) { return v == 0 ? 0.0 : v; };  // -0 written as 0
+  for (const auto& p : poles) rows.push_back({plain(p.real()), plain(p.imag()), gap});
+  for (const auto& z : zeros) rows.push_back({plain(z.real()), gap, plain(z.imag())});
+  std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.re < b.re; });
+  Results r;
+  r.time_name = "re";
+  r.points = true;
+  r.names = {"pole", "zero"};
+  for (const Row& row : rows) {
+    r.time.push_back(row.re);
+    r.data.push_back(row.pole);
+    r.data.push_back(row.zero);
+  }
+  r.variables.assign(r.names.size(), -1);
+  r.t_start = rows.empty() ? 0 : rows.front().re;
+  r.t_end = r.t_reached = rows.empty() ? 0 : rows.back().re;
   return r;
 }
 

@@ -2,6 +2,7 @@
 // `show`, `export` and `disp runs` treat them as they treat simulations.
 #pragma once
 
+#include <complex>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,12 @@ std::string channel_name(const LinearModel& lm, int output, int input);
 // several. response[k] is G(j omega[k]), outputs x inputs.
 Results bode_results(const LinearModel& lm, const std::vector<double>& omega,
                      const std::vector<Eigen::MatrixXcd>& response);
+
+// A pole-zero map: independent variable `re`, columns `pole` and `zero`
+// (the imaginary part where the row is one, NaN where it is the other),
+// rows by increasing real part, drawn as points.
+Results pole_zero_results(const std::vector<std::complex<double>>& poles,
+                          const std::vector<std::complex<double>>& zeros);
 
 // Independent variable t; one column a channel (channel_name).
 Results time_results(const LinearModel& lm, const TimeResponse& response);

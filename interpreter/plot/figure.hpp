@@ -17,6 +17,7 @@ struct Series {
   // Index into the palette; -1: the series' position among the panel's series
   // of the same age, so that "theta2" and "theta2 (run -1)" share a hue.
   int colour = -1;
+  bool points = false;  // drawn as markers (a pole-zero map), not joined
 };
 
 // Where a panel's legend goes. Auto: the corner inside the plot that the

@@ -319,9 +319,12 @@ std::string build_script(const Figure& f, const std::string& terminal,
       const Item& item = items[k];
       const Series& x = *item.series;
       // A curve on one drawn before it is dashed, so that both colours show.
-      const std::string style = " with lines lw " + std::string(x.age > 0 ? "1" : "2") +
-                                " lc rgb '" + item.colour + "'" +
-                                (dash[k] ? " dt " + std::to_string(dash[k]) : std::string());
+      // Markers cycle x, o, square, triangle (a pole-zero map's poles and zeros).
+      static const char* const kMarkers[] = {"2", "6", "4", "8"};
+      const std::string style =
+          (x.points ? " with points pt " + std::string(kMarkers[k % 4]) + " ps 1.5 lw " : " with lines lw ") +
+          std::string(x.age > 0 ? "1" : "2") + " lc rgb '" + item.colour + "'" +
+          (dash[k] && !x.points ? " dt " + std::to_string(dash[k]) : std::string());
       const std::string title =
           x.label.empty() ? " notitle" : " title " + label(x.label) + " noenhanced";
       if (has_finite_point(x))

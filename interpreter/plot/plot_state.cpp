@@ -42,6 +42,7 @@ Figure PlotState::figure(const std::deque<StoredRun>& runs) const {
       if (yc == -1 || (c.x && xc == -1)) continue;
       Series s;
       s.age = latest - c.run;
+      s.points = res.points;
       s.label = res.column_name(yc) + (c.x ? "(" + res.column_name(xc) + ")" : std::string()) +
                 (s.age > 0 ? " (run " + std::to_string(c.run) + ")" : std::string());
       for (size_t i = 0; i < res.rows(); ++i) {

@@ -34,6 +34,8 @@ struct Results {
   // (omega for a Bode run), drawn on a log axis when log_x.
   std::string analysis;
   bool log_x = false;
+  // Drawn as points, not joined (a pole-zero map).
+  bool points = false;
 
   int number = 0;                    // the run's number in the session (1, 2, ...)
   std::vector<std::string> systems;  // the model: "ThreeLinkSys", "left=arm"

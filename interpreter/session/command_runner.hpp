@@ -48,6 +48,7 @@ class CommandRunner {
   void linearize();
   void poles();
   void zeros();
+  void pzmap();
   void bode();
   void step();
   void impulse();
@@ -130,6 +131,9 @@ class CommandRunner {
   void disp_linear();
   const AnalyticResponse* analytic(const LinearAnalysis& a);
   void need_channel(const LinearAnalysis& a);
+  // The first `count` poles or zeros (-1: all, or 10 of a closed form).
+  std::vector<std::complex<double>> pole_values(const LinearAnalysis& a, int count);
+  std::vector<std::complex<double>> zero_values(const LinearAnalysis& a, int count);
   int count_arg(size_t i);
   void keep_response(Results r, const std::string& what);
   void time_response(bool impulse);

@@ -57,6 +57,8 @@ const std::vector<CommandInfo>& command_table() {
        &CommandRunner::poles},
       {"zeros", "zeros [N]", "the transmission zeros of the linear model's square channel",
        &CommandRunner::zeros},
+      {"pzmap", "pzmap [N]", "the poles and zeros as a run that plot draws as points (x: re)",
+       &CommandRunner::pzmap},
       {"bode", "bode W0 W1 [N]",
        "the frequency response at N frequencies (300) from W0 to W1 rad/s, kept as a run",
        &CommandRunner::bode},

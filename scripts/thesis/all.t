@@ -13,6 +13,7 @@ fig3_12
 fig3_13
 threelink_native
 ch4_table_4_2_2
+ch4_pzmaps
 ch4_exact_g
 ch4_modal
 ch4_ritz

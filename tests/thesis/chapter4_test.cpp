@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <cctype>
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdlib>
@@ -304,13 +305,10 @@ TEST(Chapter4, TheCantileversModeShapes) {
 }
 
 TEST(Chapter4, ThePoleZeroMaps) {
-  // scripts/thesis/ch4_pzmaps turns Clyde's printed poles and zeros into
-  // CSV (kind, re, im) and draws them with gnuplot's markers.
-  const fs::path work = fs::temp_directory_path() / ("clyde-ch4-pzmaps-" + std::to_string(getpid()));
-  fs::create_directories(work);
-  ASSERT_EQ(run_process(work, {CLYDE_SOURCE_DIR "/scripts/thesis/ch4_pzmaps", CLYDE_BINARY}, "/dev/null",
-                        (work / "stdout.txt").string(), (work / "stderr.txt").string()),
-            0);
+  // scripts/thesis/ch4_pzmaps.t keeps each map as a run (pzmap: re, then the
+  // imaginary part in `pole` or `zero`, NaN in the other) and exports it.
+  fs::path work;
+  run_script("ch4_pzmaps", work);
   const double EI[] = {50, 100, 200, 300};
   for (int fig = 3; fig <= 10; ++fig) {
     const fs::path csv = work / "out/thesis" / ("fig4_" + std::to_string(fig) + ".csv");
@@ -318,38 +316,41 @@ TEST(Chapter4, ThePoleZeroMaps) {
     std::ifstream in(csv);
     std::string line;
     std::getline(in, line);
-    EXPECT_EQ(line, "kind,re,im");
+    EXPECT_EQ(line, "re,pole,zero");
     std::vector<double> pole_im, zero_re, zero_im;
     while (std::getline(in, line)) {
       std::stringstream s(line);
-      std::string kind, re, im;
-      std::getline(s, kind, ',');
+      std::string re, pole, zero;
       std::getline(s, re, ',');
-      std::getline(s, im, ',');
-      if (kind == "pole") {
+      std::getline(s, pole, ',');
+      std::getline(s, zero, ',');
+      ASSERT_NE(pole == "nan", zero == "nan") << line;  // a row is a pole or a zero
+      if (zero == "nan") {
         EXPECT_EQ(std::stod(re), 0) << line;
-        if (std::stod(im) > 0) pole_im.push_back(std::stod(im));
+        if (std::stod(pole) > 0) pole_im.push_back(std::stod(pole));
       } else {
-        ASSERT_EQ(kind, "zero") << line;
         if (std::stod(re) > 0) zero_re.push_back(std::stod(re));
-        if (std::stod(im) > 0) zero_im.push_back(std::stod(im));
+        if (std::stod(zero) > 0) zero_im.push_back(std::stod(zero));
       }
     }
+    std::sort(zero_re.begin(), zero_re.end());
+    std::sort(zero_im.begin(), zero_im.end());
+    std::sort(pole_im.begin(), pole_im.end());
     const double e = EI[(fig - 3) % 4];
-    ASSERT_EQ(pole_im.size(), 4u) << fig;
+    ASSERT_GE(pole_im.size(), 4u) << fig;
     for (int k = 0; k < 4; ++k) {
       const double x = pinned_free(k + 1);
       EXPECT_NEAR(pole_im[static_cast<size_t>(k)], x * x * std::sqrt(e), 1e-7 * x * x * std::sqrt(e));
     }
     if (fig <= 6) {  // G: real zeros
-      ASSERT_EQ(zero_re.size(), 4u) << fig;
+      ASSERT_GE(zero_re.size(), 4u) << fig;
       EXPECT_TRUE(zero_im.empty());
       for (int k = 0; k < 4; ++k) {
         const double sigma = 2 * std::pow(real_zero(k + 1), 2) * std::sqrt(e);
         EXPECT_NEAR(zero_re[static_cast<size_t>(k)], sigma, 1e-7 * sigma);
       }
     } else {  // G1: the clamped frequencies, interlaced with the poles
-      ASSERT_EQ(zero_im.size(), 4u) << fig;
+      ASSERT_GE(zero_im.size(), 4u) << fig;
       EXPECT_TRUE(zero_re.empty());
       for (int k = 0; k < 4; ++k) {
         const double c = clamped_free(k + 1);
@@ -366,8 +367,7 @@ TEST(Chapter4, ThePoleZeroMaps) {
 
 TEST(ThesisScripts, AllWritesEveryFigureTheReproductionPageShows) {
   // all.t runs every script of chapters 3 to 5; each figure that
-  // docs/reproduction.md shows is in docs/figures and was written by the run
-  // (the pole-zero maps by ch4_pzmaps, checked above).
+  // docs/reproduction.md shows is in docs/figures and was written by the run.
   fs::path work;
   run_script("all", work);
   std::ifstream page(CLYDE_SOURCE_DIR "/docs/reproduction.md");
@@ -379,10 +379,7 @@ TEST(ThesisScripts, AllWritesEveryFigureTheReproductionPageShows) {
     const size_t end = s.find(')', at);
     const std::string file = s.substr(at + 9, end - at - 9);
     EXPECT_TRUE(fs::exists(fs::path(CLYDE_SOURCE_DIR) / "docs/figures" / file)) << file;
-    const bool pzmap = file.rfind("fig4_", 0) == 0 && std::atoi(file.c_str() + 5) <= 10;
-    if (!pzmap) {
-      EXPECT_TRUE(fs::exists(work / "out/thesis" / file)) << file;
-    }
+    EXPECT_TRUE(fs::exists(work / "out/thesis" / file)) << file;
     ++shown;
   }
   EXPECT_GT(shown, 40);

@@ -243,17 +243,40 @@ int CommandRunner::count_arg(size_t i) {
   return static_cast<int>(n);
 }
 
+std::vector<std::complex<double>> CommandRunner::pole_values(const LinearAnalysis& a, int count) {
+  std::vector<std::complex<double>> p;
+  if (const AnalyticResponse* g = analytic(a)) {
+    p = g->poles((count > 0 ? count : kAnalyticCount) + 1);  // + 1: a pair cut in two is kept whole
+    if (count < 0) p = first_values(p, kAnalyticCount);
+  } else {
+    p = interp::poles(a.linear.ss.A);
+  }
+  return count > 0 ? first_values(p, count) : p;
+}
+
+std::vector<std::complex<double>> CommandRunner::zero_values(const LinearAnalysis& a, int count) {
+  std::vector<std::complex<double>> z;
+  if (const AnalyticResponse* g = analytic(a)) {
+    if (a.inputs.size() != 1 || a.outputs.size() != 1)
+      fail(cmd_.offset,
+           "a transfer function's zeros are found channel by channel: choose one input and one "
+           "output with linearize INPUT -> OUTPUT",
+           cmd_.verb.length());
+    z = g->zeros(a.analytic_outputs[0], a.analytic_inputs[0], (count > 0 ? count : kAnalyticCount) + 1);
+    if (count < 0) z = first_values(z, kAnalyticCount);
+  } else {
+    std::string why;
+    auto found = transmission_zeros(a.linear.ss, why);
+    if (!found) fail(cmd_.offset, why + "; choose the channel with linearize INPUTS -> OUTPUTS", cmd_.verb.length());
+    z = std::move(*found);
+  }
+  return count > 0 ? first_values(z, count) : z;
+}
+
 void CommandRunner::poles() {
   need_args(0, 1);
   const int count = cmd_.args.empty() ? -1 : count_arg(0);
-  const std::shared_ptr<const LinearAnalysis> a = current_linear();
-  std::vector<std::complex<double>> p;
-  if (const AnalyticResponse* g = analytic(*a))
-    p = g->poles((count > 0 ? count : kAnalyticCount) + 1);  // + 1: a pair cut in two is kept whole
-  if (a->analytic_block >= 0 && count < 0) p = first_values(p, kAnalyticCount);
-  else
-    p = interp::poles(a->linear.ss.A);
-  if (count > 0) p = first_values(p, count);
+  const std::vector<std::complex<double>> p = pole_values(*current_linear(), count);
   if (p.empty()) s_.out() << "no poles (the model has no continuous states)\n";
   for (const std::string& line : complex_lines(p, kAnalysisDigits)) s_.out() << line << '\n';
 }
@@ -261,25 +284,21 @@ void CommandRunner::poles() {
 void CommandRunner::zeros() {
   need_args(0, 1);
   const int count = cmd_.args.empty() ? -1 : count_arg(0);
-  const std::shared_ptr<const LinearAnalysis> a = current_linear();
-  std::vector<std::complex<double>> z;
-  if (const AnalyticResponse* g = analytic(*a)) {
-    if (a->inputs.size() != 1 || a->outputs.size() != 1)
-      fail(cmd_.offset,
-           "a transfer function's zeros are found channel by channel: choose one input and one "
-           "output with linearize INPUT -> OUTPUT",
-           cmd_.verb.length());
-    z = g->zeros(a->analytic_outputs[0], a->analytic_inputs[0], (count > 0 ? count : kAnalyticCount) + 1);
-    if (count < 0) z = first_values(z, kAnalyticCount);
-  } else {
-    std::string why;
-    auto found = transmission_zeros(a->linear.ss, why);
-    if (!found) fail(cmd_.offset, why + "; choose the channel with linearize INPUTS -> OUTPUTS", cmd_.verb.length());
-    z = std::move(*found);
-  }
-  if (count > 0) z = first_values(z, count);
+  const std::vector<std::complex<double>> z = zero_values(*current_linear(), count);
   if (z.empty()) s_.out() << "no finite zeros\n";
   for (const std::string& line : complex_lines(z, kAnalysisDigits)) s_.out() << line << '\n';
+}
+
+void CommandRunner::pzmap() {
+  need_args(0, 1);
+  const int count = cmd_.args.empty() ? -1 : count_arg(0);
+  const std::shared_ptr<const LinearAnalysis> a = current_linear();
+  const std::vector<std::complex<double>> p = pole_values(*a, count), z = zero_values(*a, count);
+  const auto count_of = [](size_t n, const char* what) {
+    return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+  };
+  keep_response(pole_zero_results(p, z),
+                "pole-zero map, " + count_of(p.size(), "pole") + " and " + count_of(z.size(), "zero"));
 }
 
 void CommandRunner::need_channel(const LinearAnalysis& a) {
