@@ -158,6 +158,19 @@ Vec3 newton_euler_Q(const ThreeLinkParams& p, const Vec3& q, const Vec3& qd) {
   return torque(p, q, qd, Vec3::Zero(), p.G);
 }
 
+Mat3 gravity_stiffness(const ThreeLinkParams& p, const Vec3& q, double h) {
+  Mat3 dQ;
+  for (int j = 0; j < 3; ++j) {
+    auto Q = [&](double x) {
+      Vec3 qq = q;
+      qq(j) = x;
+      return newton_euler_Q(p, qq, Vec3::Zero());
+    };
+    dQ.col(j) = (Q(q(j) - 2 * h) - 8 * Q(q(j) - h) + 8 * Q(q(j) + h) - Q(q(j) + 2 * h)) / (12 * h);
+  }
+  return dQ;
+}
+
 double energy(const ThreeLinkParams& p, const Vec3& q, const Vec3& qd) {
   const Chain c = make_chain(p);
   Mat3 r0 = Mat3::Identity();  // R^0_i

@@ -44,6 +44,10 @@ Mat3 newton_euler_M(const ThreeLinkParams& p, const Vec3& q);
 // The torque at zero acceleration (centrifugal, Coriolis and gravity).
 Vec3 newton_euler_Q(const ThreeLinkParams& p, const Vec3& q, const Vec3& qd);
 
+// The gravity stiffness dQ/dq at rest (qd = 0), by the five-point stencil
+// with step h: the reference the Jacobians of the arm are checked against.
+Mat3 gravity_stiffness(const ThreeLinkParams& p, const Vec3& q, double h = 1e-3);
+
 // The appendix MQValue system, repaired, transcribed statement by statement
 // from scripts/thesis/MQValue.t: M, its inverse by the listing's cofactors,
 // and Q.

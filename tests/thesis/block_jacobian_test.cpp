@@ -54,16 +54,7 @@ TEST(BlockJacobian, TheArmsGravityStiffnessMatchesNewtonEuler) {
   const Eigen::MatrixXd J = interp::model_jacobian(m, st, cols, rows, &how);
 
   const ThreeLinkParams p = thesis_listing();
-  Eigen::Matrix3d expected;
-  const double h = 1e-3;
-  for (int j = 0; j < 3; ++j) {
-    auto Q = [&](double x) {
-      Vec3 qq = q;
-      qq(j) = x;
-      return newton_euler_Q(p, qq, Vec3::Zero());
-    };
-    expected.col(j) = (Q(q(j) - 2 * h) - 8 * Q(q(j) - h) + 8 * Q(q(j) + h) - Q(q(j) + 2 * h)) / (12 * h);
-  }
+  const Eigen::Matrix3d expected = gravity_stiffness(p, q);
   // Central differences with cbrt(eps) steps: about eps^(2/3) relative.
   EXPECT_LT((J - expected).cwiseAbs().maxCoeff(), 1e-7 * expected.cwiseAbs().maxCoeff())
       << J << "\n\n" << expected;

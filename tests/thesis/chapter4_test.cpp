@@ -444,16 +444,7 @@ TEST(Chapter4, TheArmsLinearisationHasNewtonEulersGravityStiffness) {
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
       A21(i, j) = lm.ss.A(index("qd" + std::to_string(i + 1)), index("q" + std::to_string(j + 1)));
-  Mat3 dQ;
-  const double h = 1e-3;
-  for (int j = 0; j < 3; ++j) {
-    auto Q = [&](double x) {
-      Vec3 qq = q;
-      qq(j) = x;
-      return newton_euler_Q(p, qq, Vec3::Zero());
-    };
-    dQ.col(j) = (Q(q(j) - 2 * h) - 8 * Q(q(j) - h) + 8 * Q(q(j) + h) - Q(q(j) + 2 * h)) / (12 * h);
-  }
+  const Mat3 dQ = gravity_stiffness(p, q);
   const Mat3 stiffness = -newton_euler_M(p, q) * A21;
   EXPECT_LT((stiffness - dQ).cwiseAbs().maxCoeff(), 1e-8 * dQ.cwiseAbs().maxCoeff())
       << stiffness << "\n\n" << dQ;
