@@ -648,8 +648,12 @@ CheckedSystemPtr block_system(std::shared_ptr<Block> block, std::string name,
       case BlockVarKind::Parameter: v.kind = VarKind::Parameter; break;
       case BlockVarKind::Auxiliary: v.kind = VarKind::Auxiliary; break;
       case BlockVarKind::Time: v.kind = VarKind::Time; break;
+      // Held between events; no NEW value pairs it (the block changes it itself).
+      case BlockVarKind::Discrete: v.kind = VarKind::DiscreteState; break;
+      case BlockVarKind::Switch: v.kind = VarKind::Auxiliary; break;
     }
-    if (bv.has_value || bv.kind == BlockVarKind::Parameter || bv.kind == BlockVarKind::State)
+    if (bv.has_value || bv.kind == BlockVarKind::Parameter || bv.kind == BlockVarKind::State ||
+        bv.kind == BlockVarKind::Discrete)
       v.value = bv.value;
     cs->index[v.key] = static_cast<int>(cs->vars.size());
     if (v.kind == VarKind::State) cs->states.push_back(static_cast<int>(cs->vars.size()));

@@ -83,6 +83,20 @@ int Block::declare_auxiliary(AuxiliaryDecl d) {
   return v;
 }
 
+int Block::declare_discrete(DiscreteDecl d) {
+  return add({.name = std::move(d.name), .kind = BlockVarKind::Discrete, .value = d.value,
+              .has_value = true, .unit = std::move(d.unit), .doc = std::move(d.doc),
+              .output = d.output});
+}
+
+int Block::declare_switch(SwitchDecl d) {
+  const int v = add({.name = std::move(d.name), .kind = BlockVarKind::Switch,
+                     .unit = std::move(d.unit), .doc = std::move(d.doc),
+                     .depends_on = std::move(d.depends_on.inputs)});
+  note_all_inputs(v, d.depends_on.all_inputs);
+  return v;
+}
+
 // "Every input" is resolved when a unit writes the variable, after the inputs are declared.
 void Block::note_all_inputs(int v, bool all) {
   if (!all) return;
@@ -105,7 +119,8 @@ int Block::declare_unit(std::vector<int> writes) {
   };
   for (int w : writes) {
     BlockVariable& v = variables_[static_cast<size_t>(w)];
-    if (v.kind == BlockVarKind::Output || v.kind == BlockVarKind::Auxiliary) {
+    if (v.kind == BlockVarKind::Output || v.kind == BlockVarKind::Auxiliary ||
+        v.kind == BlockVarKind::Switch) {
       if (static_cast<size_t>(w) < on_all_inputs_.size() && on_all_inputs_[static_cast<size_t>(w)])
         v.depends_on = all;
       for (int in : v.depends_on) read(in);
@@ -133,9 +148,10 @@ std::vector<std::string> declaration_problems(const Block& block) {
       }
       ++writers[static_cast<size_t>(w)];
       const BlockVarKind k = vars[static_cast<size_t>(w)].kind;
-      if (k != BlockVarKind::Output && k != BlockVarKind::Derivative && k != BlockVarKind::Auxiliary)
+      if (k != BlockVarKind::Output && k != BlockVarKind::Derivative &&
+          k != BlockVarKind::Auxiliary && k != BlockVarKind::Switch)
         out.push_back("unit " + std::to_string(u) + " writes '" + vars[static_cast<size_t>(w)].name +
-                      "', which is no output, derivative or auxiliary");
+                      "', which is no output, derivative, switch or auxiliary");
       computes_derivatives = computes_derivatives || k != BlockVarKind::Output;
     }
     for (int w : unit.writes)
@@ -148,7 +164,8 @@ std::vector<std::string> declaration_problems(const Block& block) {
   }
   for (size_t i = 0; i < vars.size(); ++i) {
     const BlockVariable& v = vars[i];
-    const bool computed = v.kind == BlockVarKind::Output || v.kind == BlockVarKind::Derivative;
+    const bool computed = v.kind == BlockVarKind::Output || v.kind == BlockVarKind::Derivative ||
+                          v.kind == BlockVarKind::Switch;
     if (computed && writers[i] == 0) out.push_back("'" + v.name + "' is written by no unit");
     if (writers[i] > 1)
       out.push_back("'" + v.name + "' is written by " + std::to_string(writers[i]) + " units");

@@ -8,7 +8,9 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <string>
+#include <utility>
 #include <string_view>
 #include <vector>
 
@@ -43,6 +45,17 @@ class BlockValues {
   const uint32_t* slot_;
 };
 
+// What a run tells a block at an event (Block::on_event).
+struct BlockEvent {
+  double t = 0;
+  bool start = false;  // the start of a run, before its first point is stored
+  // The block's switching functions (variable indices) whose zero crossing
+  // the solver located at t, with the direction: +1 rising, -1 falling.
+  // Empty at the start, after a sample instant, a WHEN reset, or a crossing
+  // of some other block's or system's switch.
+  std::vector<std::pair<int, int>> crossed = {};
+};
+
 class Block {
  public:
   virtual ~Block() = default;
@@ -65,6 +78,26 @@ class Block {
   // linearised like any system.
   virtual const AnalyticResponse* analytic() const { return nullptr; }
 
+  // Events. At the start of every run, after every located zero crossing
+  // (of this block's switching functions or anything else's), after every
+  // sample instant and after every WHEN reset, each block may change its
+  // discrete variables and set its own states (a motor that sticks sets its
+  // speed to exactly 0) from the values in `values`, all up to date at
+  // event.t. It returns whether it changed anything; the model is then
+  // evaluated again and the blocks asked again (a bounded number of times),
+  // and the solver restarts from the new values.
+  virtual bool on_event(const BlockEvent& /*event*/, BlockValues& /*values*/) { return false; }
+
+  // A sampled block (as a DISCRETE system): sample() runs at exact
+  // instants, the first at the start of every run, each next one the time it
+  // returned (> t; +infinity for none), reading the block's inputs and
+  // writing its discrete variables. Blocks due at the same instant sample in
+  // the model's evaluation order, each seeing what those before it wrote.
+  virtual bool sampled() const { return false; }
+  virtual double sample(double /*t*/, BlockValues& /*values*/) {
+    return std::numeric_limits<double>::infinity();
+  }
+
   // A block that can differentiate unit `unit` itself (the Newton iterations
   // of an implicit solver and linearisation use it) writes into `d`, zeroed
   // by the caller, d(unit's writes, in order) / d(every variable, by index)
@@ -83,6 +116,8 @@ class Block {
   int declare_state(StateDecl d);
   int declare_output(OutputDecl d);
   int declare_auxiliary(AuxiliaryDecl d);
+  int declare_discrete(DiscreteDecl d);
+  int declare_switch(SwitchDecl d);  // written by a unit, as an auxiliary
   int declare_time();  // the block reads time as this variable
   int derivative_of(int state) const { return variables_[state].paired; }
 
@@ -104,8 +139,9 @@ class Block {
   std::vector<char> on_all_inputs_;  // per variable: an output declared without depends_on
 };
 
-// Ways a block's declarations contradict themselves: an output, derivative
-// or auxiliary written by no unit or by two, an output depending on a
+// Ways a block's declarations contradict themselves: an output, derivative,
+// switch or auxiliary written by no unit or by two, a discrete variable
+// written by a unit, an output depending on a
 // variable that is no input, a unit mixing outputs of narrower feedthrough
 // with derivatives, a parameter's default outside its range. Empty for a well-made block; the tests ask every
 // registered block.

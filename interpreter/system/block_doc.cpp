@@ -163,6 +163,8 @@ std::vector<DocTable> block_tables(const Block& block) {
   TableBuilder states("states", {"name", "unit", "initial", "derivative", "output", "description"}, 1);
   TableBuilder outputs("outputs", {"name", "unit", "depends on", "description"});
   TableBuilder auxiliaries("auxiliaries", {"name", "unit", "description"});
+  TableBuilder discrete("discrete variables", {"name", "unit", "initial", "output", "description"}, 1);
+  TableBuilder switches("switching functions", {"name", "unit", "depends on", "description"});
   for (const BlockVariable& v : block.variables()) {
     switch (v.kind) {
       case BlockVarKind::Parameter:
@@ -183,13 +185,19 @@ std::vector<DocTable> block_tables(const Block& block) {
       case BlockVarKind::Auxiliary:
         auxiliaries.add(v.name, {or_dash(v.unit), v.doc});
         break;
+      case BlockVarKind::Discrete:
+        discrete.add(v.name, {or_dash(v.unit), format_number(v.value, 10), v.output ? "yes" : "no", v.doc});
+        break;
+      case BlockVarKind::Switch:
+        switches.add(v.name, {or_dash(v.unit), names_of(block, v.depends_on), v.doc});
+        break;
       case BlockVarKind::Derivative:  // shown with its state
       case BlockVarKind::Time:
         break;
     }
   }
   std::vector<DocTable> out;
-  for (TableBuilder* b : {&params, &inputs, &states, &outputs, &auxiliaries}) add_if_any(out, *b);
+  for (TableBuilder* b : {&params, &inputs, &states, &discrete, &outputs, &switches, &auxiliaries}) add_if_any(out, *b);
   return out;
 }
 

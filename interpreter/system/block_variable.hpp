@@ -10,7 +10,10 @@
 
 namespace clyde::interp {
 
-enum class BlockVarKind { Input, Output, State, Derivative, Parameter, Auxiliary, Time };
+// Discrete: a value held between events (a mode, a sampled output), changed
+// only by Block::on_event and Block::sample. Switch: a switching function,
+// written by a unit like an auxiliary, whose zero crossings the solver locates.
+enum class BlockVarKind { Input, Output, State, Derivative, Parameter, Auxiliary, Time, Discrete, Switch };
 
 // The values a parameter (or a block argument) may take: each bound is
 // optional; `min`/`max` are inclusive, `above`/`below` exclusive.
@@ -27,7 +30,7 @@ struct BlockVariable {
   std::string unit = {};        // "kg", "N m/rad", "rad"; "" when dimensionless
   std::string doc = {};         // one line
   int paired = -1;         // a state's derivative / a derivative's state
-  bool output = false;     // a state that is also an output
+  bool output = false;     // a state or discrete variable that is also an output
   Range range = {};             // a parameter's allowed values
   // An output's direct feedthrough: the inputs (variable indices) it depends on.
   std::vector<int> depends_on = {};

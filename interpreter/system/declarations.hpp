@@ -68,4 +68,28 @@ struct AuxiliaryDecl {
   DependsOn depends_on = {};
 };
 
+// A value the block holds between events: a mode (a motor stuck or
+// turning), a sampled controller's output, a generator's register. Only
+// Block::on_event and Block::sample change it, so it is constant while the
+// solver integrates and the derivatives stay smooth between events. Its
+// initial value is `value` (or what `init` sets), at the start of every run.
+struct DiscreteDecl {
+  std::string name = {};
+  std::string unit = {};
+  double value = 0;
+  std::string doc = {};
+  bool output = true;  // readable by connections, as a state is
+};
+
+// A switching function: a value written by a unit (as an auxiliary) whose
+// zero crossings the solver locates, as it does a parsed system's IF
+// conditions; at each, the block's on_event is told which crossed and how.
+// Its direct feedthrough as for an output.
+struct SwitchDecl {
+  std::string name = {};
+  std::string unit = {};
+  std::string doc = {};
+  DependsOn depends_on = {};
+};
+
 }  // namespace clyde::interp
