@@ -29,8 +29,10 @@ constexpr int kAnalysisDigits = 8;
 // How many poles and zeros a transfer function known in closed form (with
 // infinitely many) gives when not told.
 constexpr int kAnalyticCount = 10;
-// Modes of the finite realisation step and impulse use for such a block.
+// Modes of the finite realisation step and impulse use for such a block
+// unless told (`modes N`).
 constexpr int kAnalyticModes = 20;
+constexpr int kMaxAnalyticModes = 200;
 
 std::string names_of(const Model& m, const std::vector<int>& vars) {
   std::vector<std::string> out;
@@ -353,13 +355,28 @@ void CommandRunner::bode() {
 }
 
 void CommandRunner::time_response(bool impulse) {
-  need_args(1, 2);
+  need_args(1, 4);
+  // `modes N` last: the modes of a closed-form block's realisation.
+  size_t plain = cmd_.args.size();
+  int modes = kAnalyticModes;
+  for (size_t i = 1; i < cmd_.args.size(); ++i)
+    if (cmd_.args[i].kind == ast::CommandArg::Kind::Word && word(i) == "modes") {
+      if (i + 2 != cmd_.args.size()) fail_arg(i, "expected 'modes N' at the end: modes and a count");
+      modes = count_arg(i + 1);
+      if (modes > kMaxAnalyticModes)
+        fail_arg(i + 1, "at most " + std::to_string(kMaxAnalyticModes) +
+                            " modes (each adds two states to the realisation)");
+      plain = i;
+    }
+  if (plain > 2)
+    fail_arg(2, "unexpected argument (usage: " + std::string(impulse ? "impulse" : "step") +
+                    " T1 [DT] [modes N])");
   const double t1 = number(0);
   if (!(t1 > 0 && std::isfinite(t1))) fail_arg(0, "the final time must be above 0");
   // As simu: 1000 intervals unless DT is given; then as many as make the
   // step at most DT, so that the last point is T1.
   int intervals = 1000;
-  if (cmd_.args.size() > 1) {
+  if (plain > 1) {
     const double dt = number(1);
     if (!(dt > 0 && dt <= t1)) fail_arg(1, "the interval DT must be above 0 and at most T1");
     const double n = std::ceil(t1 / dt * (1 - 1e-12));
@@ -372,7 +389,7 @@ void CommandRunner::time_response(bool impulse) {
   std::string source;
   if (const AnalyticResponse* g = analytic(*a)) {
     // A finite realisation of the block's G, its channel picked out.
-    const StateSpace full = g->modal_realisation(kAnalyticModes);
+    const StateSpace full = g->modal_realisation(modes);
     lm.ss.A = full.A;
     lm.ss.B.resize(full.A.rows(), static_cast<Eigen::Index>(a->analytic_inputs.size()));
     lm.ss.C.resize(static_cast<Eigen::Index>(a->analytic_outputs.size()), full.A.rows());
@@ -385,7 +402,10 @@ void CommandRunner::time_response(bool impulse) {
         lm.ss.D(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
             full.D(a->analytic_outputs[i], a->analytic_inputs[j]);
     }
-    source = ", by " + g->realisation_description(kAnalyticModes);
+    source = ", by " + g->realisation_description(modes);
+  } else if (plain < cmd_.args.size()) {
+    fail_arg(plain, "'modes N' is for a block whose transfer function is known in closed form "
+                    "(beam_exact); this channel's model has its own states");
   }
   const TimeResponse tr =
       impulse ? impulse_response(lm.ss, t1, intervals) : step_response(lm.ss, t1, intervals);
