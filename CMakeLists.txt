@@ -16,6 +16,7 @@ option(CLYDE_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(CLYDE_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 option(CLYDE_TESTS "Build the tests" ON)
 option(CLYDE_BENCH "Build the benchmarks" ON)
+option(CLYDE_PYTHON "Build the Python module (when pybind11 is found)" ON)
 
 add_compile_options(-Wall -Wextra -Werror)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
@@ -36,6 +37,28 @@ if(CLYDE_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+# The Python module (interpreter/python) is Debian's Python's: a shared
+# module, so every library it links is position-independent (without
+# semantic interposition, so calls within a library stay direct and
+# inlinable, as in the executable). Not in sanitised or fuzzing builds,
+# whose runtimes a Python interpreter would have to preload.
+if(CLYDE_PYTHON AND NOT CLYDE_SANITIZE AND NOT CLYDE_FUZZ)
+  if(NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(Python 3 COMPONENTS Interpreter Development.Module)
+  if(Python_FOUND)
+    find_package(pybind11 2.10 CONFIG QUIET)
+  endif()
+  if(pybind11_FOUND)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+    add_compile_options(-fno-semantic-interposition)
+  else()
+    message(STATUS "pybind11 or Python's headers not found: no Python module")
+  endif()
 endif()
 
 find_package(Boost 1.74 REQUIRED)
@@ -59,6 +82,9 @@ include(cmake/clyde_room.cmake)
 add_subdirectory(lang)
 add_subdirectory(interpreter)
 add_subdirectory(blocks)
+if(pybind11_FOUND)
+  add_subdirectory(interpreter/python)
+endif()
 
 if(CLYDE_TESTS)
   enable_testing()

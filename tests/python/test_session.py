@@ -1,0 +1,92 @@
+"""The clyde Python module (docs/python.md), run by CTest with Debian's
+/usr/bin/python3: PYTHONPATH is the build tree's python folder and
+CLYDE_PATH the end-to-end cases (decay.t: x' = -k x, k = 2, x(0) = 1)."""
+import math
+import threading
+import unittest
+
+import numpy as np
+
+import clyde
+
+
+class SessionTest(unittest.TestCase):
+    def setUp(self):
+        self.s = clyde.Session()
+        self.s.run("syst decay")
+
+    def test_simu_returns_the_run_as_arrays(self):
+        r = self.s.simu(0, 1, 0.1)
+        self.assertEqual(len(r), 11)
+        self.assertEqual(r.names, ["x", "dx"])  # the default store: states, derivatives
+        np.testing.assert_allclose(r.t, np.linspace(0, 1, 11), rtol=0, atol=1e-15)
+        np.testing.assert_allclose(r["x"], np.exp(-2 * r.t), rtol=1e-5)
+
+    def test_columns_are_views_of_the_stored_samples(self):
+        self.s.run("store x dx")
+        r = self.s.simu(0, 1, 0.5)
+        x, dx = r["x"], r["dx"]
+        self.assertFalse(x.flags.writeable)
+        self.assertFalse(x.flags.owndata)
+        self.assertEqual(x.strides, (2 * 8,))  # every stored column shares one buffer
+        np.testing.assert_array_equal(dx, -2 * x)
+        del r  # the arrays keep the run alive
+        self.assertEqual(float(x[0]), 1.0)
+
+    def test_par_and_init_are_the_commands(self):
+        self.s.par(k=0.5)
+        self.s.init(x=3.0)
+        r = self.s.simu(0, 2)
+        self.assertEqual(len(r), 1001)
+        self.assertAlmostEqual(float(r["x"][-1]), 3 * math.exp(-1), delta=1e-5)
+        self.assertEqual(self.s.run("disp k"), "k = 0.5\n")
+
+    def test_run_returns_what_the_commands_print(self):
+        self.assertEqual(self.s.run("let a = 2\nwrite $a"), "2\n")
+
+    def test_a_failed_command_raises_with_its_place(self):
+        with self.assertRaises(clyde.Error) as e:
+            self.s.run("par kk 1")
+        self.assertIn("<python>:1:5: error: ", str(e.exception))
+        self.assertIn("kk", str(e.exception))
+        # The session survives it.
+        self.assertEqual(len(self.s.simu(0, 1, 0.5)), 3)
+
+    def test_a_missing_column_names_the_stored_ones(self):
+        r = self.s.simu(0, 1, 0.5)
+        with self.assertRaises(clyde.Error) as e:
+            r["v"]
+        self.assertIn("it stored x", str(e.exception))
+
+    def test_a_failed_run_keeps_its_results(self):
+        self.s.run("syst blowup")
+        with self.assertRaises(clyde.SimulationError) as e:
+            self.s.simu(0, 2, 0.01)
+        self.assertIsInstance(e.exception, clyde.Error)
+        self.assertIn("values stopped being finite at t = 1.0000", str(e.exception))
+        r = e.exception.run
+        self.assertIn("values stopped being finite", r.failure)
+        self.assertEqual(r.number, self.s.latest.number)
+        self.assertLess(r.t_reached, 2)
+        self.assertGreater(len(r), 1)
+
+    def test_sessions_in_threads_run_in_parallel_and_agree(self):
+        def one(k, out):
+            s = clyde.Session()
+            s.run("syst decay")
+            s.par(k=k)
+            out[k] = np.array(s.simu(0, 5, 0.001)["x"])
+        serial, threaded = {}, {}
+        for k in (1.0, 2.0, 3.0, 4.0):
+            one(k, serial)
+        threads = [threading.Thread(target=one, args=(k, threaded)) for k in serial]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+        for k in serial:
+            np.testing.assert_array_equal(serial[k], threaded[k])
+
+
+if __name__ == "__main__":
+    unittest.main()
