@@ -52,6 +52,13 @@ clyde_room(clyde_analysis ${I}/analysis
                    analysis/linearise.cpp analysis/response_results.cpp
            PUBLIC clyde_run Eigen3::Eigen PRIVATE clyde_text)
 
+# Identification from sampled data: state-variable filters, least squares
+# by column-pivoting QR, the model structures (the DC motor of thesis ch. 6).
+clyde_room(clyde_ident ${I}/ident
+           SOURCES ident/state_variable_filter.cpp ident/least_squares.cpp
+                   ident/dcmotor_structure.cpp ident/fit_results.cpp
+           PUBLIC clyde_run Eigen3::Eigen PRIVATE clyde_analysis clyde_text)
+
 # The operating system: child processes, temporary files.
 clyde_room(clyde_os ${I}/os SOURCES os/child_process.cpp os/temp_file.cpp)
 
@@ -73,11 +80,11 @@ clyde_room(clyde_session ${I}/session
                    session/commands/parameter_files.cpp session/commands/run_commands.cpp
                    session/commands/result_commands.cpp session/commands/plot_commands.cpp
                    session/commands/macro_commands.cpp session/commands/help_commands.cpp
-                   session/commands/analysis_commands.cpp
+                   session/commands/analysis_commands.cpp session/commands/ident_commands.cpp
                    session/help_text.cpp session/progress_bar.cpp
                    ${CMAKE_CURRENT_BINARY_DIR}/help_text_data.cpp
            PUBLIC clyde_run clyde_plot clyde_lang
-           PRIVATE clyde_analysis clyde_text)
+           PRIVATE clyde_analysis clyde_ident clyde_text)
 
 # The prompt: line editing (libedit, BSD licence), completion.
 find_package(PkgConfig REQUIRED)

@@ -33,6 +33,7 @@ clyde_test_folder(run interpreter/run clyde_session)
 clyde_test_folder(plot interpreter/plot clyde_plot)
 clyde_test_folder(analysis interpreter/analysis clyde_session clyde_analysis clyde_blocks)
 clyde_test_folder(session interpreter/session clyde_session clyde_blocks)
+clyde_test_folder(ident interpreter/ident clyde_ident clyde_session clyde_blocks)
 clyde_test_folder(model model clyde_test_support)
 clyde_test_folder(thesis thesis clyde_session clyde_analysis clyde_blocks clyde_test_support)
 

@@ -5,13 +5,7 @@
 
 namespace clyde::interp {
 
-namespace {
-
-struct Discrete {
-  Eigen::MatrixXd Ad, Bd;
-};
-
-Discrete zero_order_hold(const StateSpace& sys, double h) {
+ZeroOrderHold zero_order_hold(const StateSpace& sys, double h) {
   const Eigen::Index n = sys.A.rows(), m = sys.B.cols();
   Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n + m, n + m);
   M.topLeftCorner(n, n) = sys.A * h;
@@ -20,9 +14,11 @@ Discrete zero_order_hold(const StateSpace& sys, double h) {
   return {E.topLeftCorner(n, n), E.topRightCorner(n, m)};
 }
 
+namespace {
+
 TimeResponse respond(const StateSpace& sys, double t1, int intervals, bool impulse) {
   const double h = t1 / intervals;
-  const Discrete d = zero_order_hold(sys, h);
+  const ZeroOrderHold d = zero_order_hold(sys, h);
   TimeResponse r;
   r.t.reserve(static_cast<size_t>(intervals) + 1);
   r.y.reserve(static_cast<size_t>(intervals) + 1);

@@ -20,6 +20,14 @@ struct TimeResponse {
   std::vector<Eigen::MatrixXd> y;
 };
 
+// x' = A x + B u over one interval h with u held constant, exactly:
+// x(t + h) = Ad x(t) + Bd u(t) (what the responses below step by, and what
+// ident's state-variable filters run on sampled data).
+struct ZeroOrderHold {
+  Eigen::MatrixXd Ad, Bd;
+};
+ZeroOrderHold zero_order_hold(const StateSpace& sys, double h);
+
 // Samples at 0, h, ..., t1 with h = t1 / intervals (intervals = 1000, as
 // simu's default store interval).
 TimeResponse step_response(const StateSpace& sys, double t1, int intervals = 1000);

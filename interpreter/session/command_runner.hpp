@@ -52,6 +52,8 @@ class CommandRunner {
   void bode();
   void step();
   void impulse();
+  // commands/ident_commands.cpp
+  void ident();
   // commands/plot_commands.cpp
   void plot();
   void show();

@@ -43,6 +43,7 @@ namespace clyde::interp {
 class Gnuplot;
 class Model;
 struct LinearAnalysis;  // linear_analysis.hpp
+struct Identification;  // interpreter/ident/identification.hpp
 struct CheckedSystem;
 using ModelPtr = std::shared_ptr<const Model>;
 using CheckedSystemPtr = std::shared_ptr<const CheckedSystem>;
@@ -182,6 +183,11 @@ class Session {
     linear_initial_values_ = initial_values_;
   }
 
+  // ---- identification ------------------------------------------------------
+  // The latest `ident` estimates (null before any), for later steps to use.
+  const std::shared_ptr<const Identification>& identification() const { return identification_; }
+  void set_identification(std::shared_ptr<const Identification> i) { identification_ = std::move(i); }
+
   // ---- macros --------------------------------------------------------------
   // The text given for a formal of the running macro, if `key` is one.
   const std::string* macro_argument(const std::string& key) const;
@@ -240,6 +246,7 @@ class Session {
   std::shared_ptr<const LinearAnalysis> linear_;
   ModelPtr linear_model_;  // what linear_ was made for
   Overrides linear_parameters_, linear_initial_values_;
+  std::shared_ptr<const Identification> identification_;
   int run_count_ = 0;
   RunState run_state_;
   PlotState plot_;
