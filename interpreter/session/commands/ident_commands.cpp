@@ -137,7 +137,9 @@ void CommandRunner::ident() {
         ++named;
       }
     } else {
-      fail_arg(i, "unexpected '" + word(i) + "': expected speed, filter, hold, fix or from" + usage);
+      fail_arg(i, "unexpected '" + word(i) + "'" +
+                      did_you_mean(word(i), {"speed", "filter", "hold", "fix", "from"}) +
+                      ": expected speed, filter, hold, fix or from" + usage);
     }
   }
 
