@@ -99,6 +99,11 @@ if(CLYDE_BENCH)
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/bench/rhs_instructions.sh
                    $<TARGET_FILE:arm_rhs_bench> 1.3 1.05)
   set_tests_properties(bench.rhs_instructions PROPERTIES LABELS bench SKIP_RETURN_CODE 77)
+  # ident's least squares on 2048 and 8192 samples against the QR alone.
+  add_executable(ident_bench bench/ident_bench.cpp)
+  target_link_libraries(ident_bench PRIVATE clyde_ident clyde_test_tree benchmark::benchmark)
+  add_test(NAME bench.ident COMMAND ident_bench --benchmark_min_time=0.01)
+  set_tests_properties(bench.ident PROPERTIES LABELS bench)
   # The exact beam's Bode, poles and zeros (blocks/beam).
   add_executable(beam_exact_bench bench/beam_exact_bench.cpp)
   target_link_libraries(beam_exact_bench PRIVATE clyde_blocks_beam benchmark::benchmark)

@@ -87,16 +87,19 @@ std::optional<LeastSquaresFit> fit_least_squares(const Regression& r, std::strin
     // windows of lags + 1 samples that hold both k and l, so the sum is
     // that of B B^T over every window's sum B of v, divided by lags + 1:
     // O(N q^2), not O(N lags q^2).
-    Eigen::MatrixXd V = (Xf * qr.colsPermutation()) * Rinv;  // Q1
+    Eigen::MatrixXd V(n, q);  // Q1: Xf's columns in pivot order, times R^-1
+    for (Eigen::Index k = 0; k < q; ++k) V.col(k) = Xf.col(qr.colsPermutation().indices()(k));
+    R.triangularView<Eigen::Upper>().solveInPlace<Eigen::OnTheRight>(V);
     V.array().colwise() *= (lhs - Xf * z).array();
-    Eigen::MatrixXd S = Eigen::MatrixXd::Zero(q, q);
-    Eigen::VectorXd B = Eigen::VectorXd::Zero(q);
-    for (Eigen::Index m = -lags; m < n; ++m) {  // the window [m, m + lags]
-      if (m + lags < n) B += V.row(m + lags).transpose();
-      if (m > 0) B -= V.row(m - 1).transpose();
-      S.selfadjointView<Eigen::Lower>().rankUpdate(B);
-    }
-    S = S.selfadjointView<Eigen::Lower>();
+    // The window sums from the running sums of V (row i: v_0 + ... + v_i-1),
+    // one row a window, then one product.
+    Eigen::MatrixXd cumulative(n + 1, q);
+    cumulative.row(0).setZero();
+    for (Eigen::Index i = 0; i < n; ++i) cumulative.row(i + 1) = cumulative.row(i) + V.row(i);
+    Eigen::MatrixXd windows(n + lags, q);
+    for (Eigen::Index m = -lags; m < n; ++m)
+      windows.row(m + lags) = cumulative.row(std::min(m + lags, n - 1) + 1) - cumulative.row(std::max<Eigen::Index>(m, 0));
+    Eigen::MatrixXd S = windows.transpose() * windows;
     S /= static_cast<double>(lags + 1);
     // Degrees of freedom as for sigma^2.
     S *= static_cast<double>(n) / static_cast<double>(n - q);
