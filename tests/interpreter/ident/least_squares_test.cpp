@@ -67,13 +67,14 @@ TEST(StateVariableFilter, HeldStepAndInterpolatedRampMatchTheClosedForms) {
 
 // All signals piecewise constant between the samples: the zero-order-hold
 // filters are exact there, so all five parameters (a0 = a1 = 0 among them)
-// come back to rounding. 1e-9: N = 2049 rows summed in the QR, a condition
-// number near 1e3, and the exponential's own 1e-15.
+// come back to rounding: a backward-stable QR's error is about the
+// condition number (1e4 here) times eps times sqrt(N) (45), 1e-10;
+// measured 5e-16.
 TEST(DcmotorLeastSquares, ExactRegressorsRecoverThetaToRounding) {
   const Theta th{0, 0, 0.5, 26, 10};
   const interp::LeastSquaresFit f = fit(held_a2_motor(th, kH, kN), {Hold::Zero, Hold::Zero});
-  EXPECT_LT(worst_error(f, th), 1e-9) << f.theta.transpose();
-  EXPECT_LT(f.rms_residual, 1e-9);
+  EXPECT_LT(worst_error(f, th), 1e-10) << f.theta.transpose();
+  EXPECT_LT(f.rms_residual, 1e-10);
   EXPECT_EQ(f.samples, kN);
   EXPECT_EQ(f.free_parameters, 5);
   EXPECT_GT(f.condition, 1);
@@ -83,8 +84,9 @@ TEST(DcmotorLeastSquares, ExactRegressorsRecoverThetaToRounding) {
 // friction indicators are held alike (so the friction's jumps between
 // samples cancel), and what remains is the interpolation error of y and u,
 // of order h^2 y''''/8. Thesis section 6.2.3's motor at 256 Hz: every
-// estimate within 3e-3 of the truth (measured 2.3e-3, a2), and halving h
-// divides the error by about 4.
+// estimate within 3e-3 of the truth (relative, absolute for values below
+// 1; measured 1.16e-3, a2 = 0.5 coming out 0.49884), and halving h divides
+// the error by 4 (measured 4.02).
 TEST(DcmotorLeastSquares, SampledSmoothDataBiasIsSecondOrderInTheInterval) {
   const interp::LeastSquaresFit coarse = fit(smooth_motor(kThesisMotor, kH, kN), {Hold::Linear, Hold::Linear});
   const interp::LeastSquaresFit fine =
@@ -96,7 +98,8 @@ TEST(DcmotorLeastSquares, SampledSmoothDataBiasIsSecondOrderInTheInterval) {
 }
 
 // A staircase y (the zero-order hold of a smooth angle) biases the fit at
-// first order: its jumps reach s^2 y/C whole at the next sample.
+// first order: its jumps reach s^2 y/C whole at the next sample (measured
+// 0.18, against 1.2e-3 interpolated).
 TEST(DcmotorLeastSquares, HeldSmoothOutputBiasesTheFitAtFirstOrder) {
   const interp::LeastSquaresFit linear = fit(smooth_motor(kThesisMotor, kH, kN), {Hold::Linear, Hold::Linear});
   const interp::LeastSquaresFit held = fit(smooth_motor(kThesisMotor, kH, kN), {Hold::Zero, Hold::Zero});
