@@ -202,5 +202,30 @@ TEST(DcmotorLeastSquares, RankDeficientDataNameTheUndeterminedParameter) {
   EXPECT_TRUE(interp::fit_least_squares(interp::dcmotor_regression(d, interp::StateVariableFilter(20), {Hold::Zero, Hold::Zero}, fixed), why)) << why;
 }
 
+// The thesis's situation: a sampled controller's drive, held exactly, and
+// an angle measured at the samples. The default holds (u held, y
+// interpolated) leave two errors: y's interpolation (order h^2) and the
+// direction sampled at t_k while the friction switched inside the interval
+// (order h (f1 + f2) a reversal). Measured at 256 Hz: 4.5e-3 (a2 0.4956),
+// 2.1e-3 with the direction from y's slope (the interval's mean speed);
+// interpolating u gives 4.2e-2, holding y 0.20.
+TEST(DcmotorLeastSquares, HeldDriveWithTheDefaultHoldsComesClose) {
+  interp::MotorData d;
+  ASSERT_NO_THROW(d = held_drive_motor(kThesisMotor, kH, kN));
+  const interp::LeastSquaresFit best = fit(d, {});
+  const interp::LeastSquaresFit linear_u = fit(d, {Hold::Linear, Hold::Linear});
+  const interp::LeastSquaresFit held_y = fit(d, {Hold::Zero, Hold::Zero});
+  const double e = worst_error(best, kThesisMotor);
+  d.speed.clear();
+  const interp::LeastSquaresFit slope = fit(d, {});
+  std::printf("held drive: default holds %.3g, u interpolated %.3g, y held %.3g, no speed %.3g\n", e,
+              worst_error(linear_u, kThesisMotor), worst_error(held_y, kThesisMotor),
+              worst_error(slope, kThesisMotor));
+  EXPECT_LT(e, 0.01) << best.theta.transpose();
+  EXPECT_GT(worst_error(linear_u, kThesisMotor), 2 * e);
+  EXPECT_GT(worst_error(held_y, kThesisMotor), 2 * e);
+  EXPECT_LT(worst_error(slope, kThesisMotor), 0.01) << slope.theta.transpose();
+}
+
 }  // namespace
 }  // namespace clyde::test
