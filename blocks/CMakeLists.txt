@@ -23,11 +23,28 @@ clyde_room(clyde_blocks_linear blocks/linear
           linear/state_space.cpp
   PUBLIC clyde_system Eigen3::Eigen)
 
+# clyde_blocks_sources: signal sources (step, ramp, sine, square, pulse, prbs,
+# table), the maximal-length LFSR behind prbs, and the CSV reading and sample
+# holds that table shares with import.
+clyde_room(clyde_blocks_sources blocks/sources
+  SOURCES sources/edges.cpp sources/lfsr.cpp sources/csv_columns.cpp sources/sample_hold.cpp
+          sources/step.cpp sources/ramp.cpp sources/sine.cpp sources/square.cpp sources/pulse.cpp
+          sources/prbs.cpp sources/table.cpp
+  PUBLIC clyde_system PRIVATE clyde_text)
+
+# clyde_blocks_control: sampled controllers (pid, and dsc1, the Quin DSC-1 of
+# thesis chapter 6).
+clyde_room(clyde_blocks_control blocks/control
+  SOURCES control/pid_block.cpp control/dsc1.cpp
+  PUBLIC clyde_system PRIVATE clyde_text)
+
 # clyde_blocks: the native blocks (arm, mq3, springbeam, import, tf, ss, the
-# beams) and their registration; they see only the interpreter's block interface.
+# beams, the sources, the controllers) and their registration; they see only
+# the interpreter's block interface.
 clyde_room(clyde_blocks blocks
   SOURCES arm_block.cpp mq3_block.cpp spring_beam.cpp import_block.cpp registry.cpp
-  PUBLIC clyde_blocks_arm clyde_blocks_beam clyde_blocks_linear clyde_system)
+  PUBLIC clyde_blocks_arm clyde_blocks_beam clyde_blocks_linear clyde_blocks_sources
+         clyde_blocks_control clyde_system)
 
 # update_block_tables docs/blocks.md: regenerates the doc's block tables from
 # the declarations (build/update_block_tables, beside build/clyde).

@@ -5,10 +5,19 @@
 #include "blocks/beam/beam_modal_block.hpp"
 #include "blocks/beam/beam_ritz.hpp"
 #include "blocks/beam/beam_springs.hpp"
+#include "blocks/control/dsc1.hpp"
+#include "blocks/control/pid_block.hpp"
 #include "blocks/import_block.hpp"
 #include "blocks/linear/state_space.hpp"
 #include "blocks/linear/transfer_function.hpp"
 #include "blocks/mq3_block.hpp"
+#include "blocks/sources/prbs.hpp"
+#include "blocks/sources/pulse.hpp"
+#include "blocks/sources/ramp.hpp"
+#include "blocks/sources/sine.hpp"
+#include "blocks/sources/square.hpp"
+#include "blocks/sources/step.hpp"
+#include "blocks/sources/table.hpp"
 #include "blocks/spring_beam.hpp"
 #include "interpreter/system/block.hpp"
 
@@ -67,6 +76,12 @@ void register_all() {
              return import_csv(args[0], error);
            },
        .arguments = "FILE: a CSV file, a header row of names with time first"});
+  for (interp::BlockType source : {sources::step_type(), sources::ramp_type(), sources::sine_type(),
+                                   sources::square_type(), sources::pulse_type(), sources::prbs_type(),
+                                   sources::table_type()})
+    interp::register_block(std::move(source));
+  interp::register_block(control::pid_type());
+  interp::register_block(control::dsc1_type());
 }
 
 }  // namespace clyde::blocks
