@@ -28,7 +28,7 @@ clyde_room(clyde_compile ${I}/compile
                    compile/model_builder.cpp compile/slots.cpp compile/statements.cpp
                    compile/wiring.cpp compile/inputs.cpp compile/schedule.cpp
                    compile/rhs_marking.cpp compile/tapes.cpp compile/whens.cpp
-                   compile/model_io.cpp compile/dual_tape.cpp
+                   compile/model_io.cpp compile/dual_tape.cpp compile/block_events.cpp
            PUBLIC clyde_check clyde_ops clyde_system PRIVATE clyde_text)
 
 # ODE solvers behind one interface: SUNDIALS (CVODE, ARKODE), fixed-step RK.
@@ -41,7 +41,7 @@ clyde_room(clyde_solvers ${I}/solvers
 
 # A model run over time: the simulator, discrete events, results.
 clyde_room(clyde_run ${I}/run SOURCES run/simulator.cpp run/results.cpp run/non_finite.cpp run/jacobian.cpp
-                   run/tape_jacobian.cpp run/model_ode.cpp
+                   run/tape_jacobian.cpp run/model_ode.cpp run/block_events.cpp
            PUBLIC clyde_compile clyde_solvers clyde_lang clyde_text)
 
 # Analysis of results and models: the dominant frequency of a signal, and

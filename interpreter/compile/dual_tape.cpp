@@ -32,6 +32,13 @@ double step_for(double x, bool one_sided) {
   return up - x;
 }
 
+// Parameters keep their derived constants in the block (the caller
+// differences start()); discrete variables hold between events, constant
+// to the solver: neither is differenced.
+bool constant_for_solver(BlockVarKind k) {
+  return k == BlockVarKind::Parameter || k == BlockVarKind::Discrete;
+}
+
 }  // namespace
 
 void CallDerivatives::run(const std::vector<BlockCall>& calls, uint32_t index, DualValue* s) {
@@ -68,7 +75,7 @@ void CallDerivatives::run(const std::vector<BlockCall>& calls, uint32_t index, D
   // their derived constants in the block: the caller differences start()).
   std::vector<double>& x = x_;
   for (size_t v = 0; v < nv; ++v) {
-    if (u.have[v] || vars[v].kind == BlockVarKind::Parameter) continue;
+    if (u.have[v] || constant_for_solver(vars[v].kind)) continue;
     const auto& t = s[call.slots[v]].d;
     if (std::all_of(t.begin(), t.end(), [](double z) { return z == 0; })) continue;
     if (std::find(differenced_.begin(), differenced_.end(), static_cast<int>(index)) ==
@@ -101,7 +108,7 @@ void CallDerivatives::run(const std::vector<BlockCall>& calls, uint32_t index, D
   out_.assign(nw, DualValue());
   for (size_t w = 0; w < nw; ++w) out_[w].v = u.result[w];
   for (size_t v = 0; v < nv; ++v) {
-    if (vars[v].kind == BlockVarKind::Parameter) continue;
+    if (constant_for_solver(vars[v].kind)) continue;
     const auto& t = s[call.slots[v]].d;
     if (std::all_of(t.begin(), t.end(), [](double z) { return z == 0; })) continue;
     const double* col = u.d.col(static_cast<Eigen::Index>(v)).data();

@@ -128,6 +128,8 @@ std::string Model::when_description(int when) const {
   return "WHEN " + flat_text(src, c.offset, c.end) + " (" + place(src, w.ast->offset) + ")";
 }
 
+std::string Model::switch_description(int k) const { return display_name(switches_[k].variable); }
+
 std::string Model::sorted_listing() const {
   std::ostringstream out;
   auto text = [&](const Statement& s) {

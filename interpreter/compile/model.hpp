@@ -59,6 +59,20 @@ struct BlockInstance {
   std::shared_ptr<Block> block;
   int system = -1;
   std::vector<uint32_t> slots;
+  // It declares a discrete variable or a switching function, or samples:
+  // only such blocks are asked on_event (others keep their evaluations
+  // to the tapes).
+  bool has_events = false;
+};
+
+// A variable of a native block that events concern: a switching function
+// (its zero crossings are root functions after the modes') or a discrete
+// variable (held between events, changed by the block's on_event/sample).
+struct BlockEventVariable {
+  int block = -1;     // index into Model::blocks()
+  int var = -1;       // the block's variable index
+  int variable = -1;  // the ModelVariable
+  uint32_t slot = 0;
 };
 
 struct DiscreteSystem {
@@ -158,7 +172,21 @@ class Model {
   const Tape& rest() const { return rest_; }        // everything else continuous
   const std::vector<EventSegment>& events() const { return events_; }
   const std::vector<Mode>& modes() const { return modes_; }
-  int root_count() const { return n_roots_; }
+  // Every root function: the modes' (Mode::first_root, n_roots), then one
+  // per block switching function (root mode_root_count() + k is switches()[k]).
+  int root_count() const { return n_roots_ + static_cast<int>(switches_.size()); }
+  int mode_root_count() const { return n_roots_; }
+  const std::vector<BlockEventVariable>& switches() const { return switches_; }
+  const std::vector<BlockEventVariable>& block_discretes() const { return block_discretes_; }
+  // Blocks whose sampled() is true, in the model's evaluation order (of
+  // their first unit), and that position in order().
+  const std::vector<int>& sampled_blocks() const { return sampled_blocks_; }
+  bool any_block_events() const { return any_block_events_; }
+  // Where in order() a block's first unit, or a DISCRETE system's first
+  // statement, is (order().size() for none): the order of things sampled
+  // at one instant.
+  size_t block_position(int block) const { return block_position_[block]; }
+  size_t discrete_position(int discrete) const { return discrete_position_[discrete]; }
   const std::vector<WhenEvent>& whens() const { return whens_; }
 
   // A mode as the source writes it, for event reports:
@@ -166,6 +194,8 @@ class Model {
   std::string mode_description(int mode) const;
   // "WHEN h < 0 AND v < 0 (ball.t:9)".
   std::string when_description(int when) const;
+  // "w[motor]": switch k's name.
+  std::string switch_description(int k) const;
 
   // Statement indices in global evaluation order; whether one is part of
   // the right-hand-side tape.
@@ -214,6 +244,10 @@ class Model {
   int n_roots_ = 0;
   std::vector<WhenEvent> whens_;
   std::vector<BlockInstance> blocks_;
+  std::vector<BlockEventVariable> switches_, block_discretes_;
+  std::vector<int> sampled_blocks_;
+  bool any_block_events_ = false;
+  std::vector<size_t> block_position_, discrete_position_;
   std::vector<BlockCall> calls_;  // the tapes' Op::Call targets
 };
 

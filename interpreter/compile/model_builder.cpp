@@ -26,7 +26,11 @@ std::shared_ptr<const Model> ModelBuilder::build() {
   if (!order) return nullptr;
   initial_order_ = std::move(order->initial);
   m_->order_ = std::move(order->dynamic);
-  m_->in_rhs_ = mark_rhs(*m_, reads_, when_condition_reads());
+  collect_block_events();
+  // The switching functions are root functions: the right-hand side computes them.
+  std::vector<uint32_t> root_reads = when_condition_reads();
+  for (const BlockEventVariable& sw : m_->switches_) root_reads.push_back(sw.slot);
+  m_->in_rhs_ = mark_rhs(*m_, reads_, root_reads);
   compile_tapes();
   check_whens();
   if (diags_.size() != before) return nullptr;

@@ -5,6 +5,7 @@
 //   wiring.cpp      connections between systems, and what each statement reads
 //   inputs.cpp      defaults for the inputs nothing connects
 //   schedule.cpp    the global order, or the algebraic loop that prevents one
+//   block_events.cpp blocks' switching functions, discrete variables, sampling order
 //   rhs_marking.cpp the statements the derivatives need
 //   tapes.cpp       the tapes
 //   whens.cpp       WHEN statements: their slots, reads, code and checks
@@ -51,6 +52,9 @@ class ModelBuilder {
 
   // inputs.cpp
   void unconnected_inputs();
+
+  // block_events.cpp
+  void collect_block_events();
 
   // tapes.cpp
   void compile_tapes();

@@ -54,6 +54,10 @@ class ModelOde final : public OdeProblem {
     load(t, y);
     run(m_.rhs(), st_.slots.data(), st_.modes.data());
     mode_roots(m_.modes(), st_.slots.data(), st_.modes.data(), g);
+    // The blocks' switching functions after the modes' roots.
+    double* gs = g + m_.mode_root_count();
+    const auto& sw = m_.switches();
+    for (size_t k = 0; k < sw.size(); ++k) gs[k] = st_.slots[sw[k].slot];
     return 0;
   }
 

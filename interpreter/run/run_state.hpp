@@ -14,7 +14,7 @@ namespace clyde::interp {
 struct RunState {
   std::vector<double> slots;
   std::vector<double> modes;
-  std::vector<double> next_sample;  // per discrete system
+  std::vector<double> next_sample;  // per discrete system, then per sampled block
   double t = 0;
   bool valid = false;
 };

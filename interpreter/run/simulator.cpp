@@ -1,9 +1,11 @@
 #include "interpreter/run/simulator.hpp"
 
+#include "interpreter/run/block_events.hpp"
 #include "interpreter/run/model_ode.hpp"
 #include "interpreter/run/non_finite.hpp"
 #include "interpreter/text/number_format.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -22,7 +24,7 @@ class Run {
       const std::vector<int>& store, const std::atomic<bool>* interrupt,
       const std::function<void(double)>& progress)
       : m_(m), settings_(settings), st_(st), req_(req), store_(store), interrupt_(interrupt),
-        progress_(progress), problem_(m, st, interrupt) {}
+        progress_(progress), problem_(m, st, interrupt), blocks_(m, st, problem_) {}
 
   Results go(const Overrides& parameters, const Overrides& initial_values) {
     const auto wall_start = std::chrono::steady_clock::now();
@@ -127,10 +129,10 @@ class Run {
     return t;
   }
 
-  // Runs the discrete systems due at t_; false after a failure.
-  bool sample() {
-    std::vector<char> due(m_.discrete().size());
-    for (size_t d = 0; d < due.size(); ++d) due[d] = st_.next_sample[d] == t_;
+  // Runs the DISCRETE systems in `due` (one event program pass, as if
+  // alone); false after a failure.
+  bool sample_discrete(const std::vector<char>& due) {
+    if (std::find(due.begin(), due.end(), 1) == due.end()) return true;
     problem_.load(t_, y_.data());
     for (const EventSegment& seg : m_.events())
       if (seg.discrete < 0 || due[seg.discrete]) run(seg.tape, st_.slots.data(), st_.modes.data());
@@ -148,7 +150,45 @@ class Run {
       }
       st_.next_sample[d] = next;
     }
+    return true;
+  }
+
+  // Runs the DISCRETE systems and sampled blocks due at t_ in the model's
+  // evaluation order (the DISCRETE systems between two blocks in one pass),
+  // then the blocks' on_event; false after a failure.
+  bool sample(bool start = false) {
+    const size_t nd = m_.discrete().size();
+    std::vector<char> due(nd);
+    for (size_t d = 0; d < nd; ++d) due[d] = st_.next_sample[d] == t_;
+    for (size_t k = 0; k < m_.sampled_blocks().size(); ++k) {
+      if (st_.next_sample[nd + k] != t_) continue;
+      const size_t at = m_.block_position(m_.sampled_blocks()[k]);
+      std::vector<char> before(nd, 0);
+      for (size_t d = 0; d < nd; ++d)
+        if (due[d] && m_.discrete_position(static_cast<int>(d)) < at) before[d] = 1, due[d] = 0;
+      if (!sample_discrete(before)) return false;
+      if (std::string error = blocks_.sample(static_cast<int>(k), t_, y_); !error.empty()) {
+        fail(error, {});
+        return false;
+      }
+    }
+    if (!sample_discrete(due)) return false;
     update_modes({});
+    return settle_blocks(start, nullptr, {});
+  }
+
+  // The blocks' on_event at t_ (BlockEvents::settle); the modes decided
+  // again when a block changed something. False after a failure.
+  bool settle_blocks(bool start, const std::vector<int>* root_directions,
+                     const std::vector<double>& forced) {
+    bool changed = false;
+    const std::string error =
+        blocks_.settle(t_, y_, start, root_directions, r_.events, kMaxEventsKept, changed);
+    if (!error.empty()) {
+      fail(error, {});
+      return false;
+    }
+    if (changed) update_modes(forced);
     return true;
   }
 
@@ -197,7 +237,8 @@ class Run {
     return what + " -> " + number(value);
   }
 
-  void on_root() {
+  // False after a failure.
+  bool on_root() {
     const std::vector<int> dirs = integrator_->root_directions();
     std::vector<double> forced(m_.modes().size(), std::numeric_limits<double>::quiet_NaN());
     for (size_t i = 0; i < m_.modes().size(); ++i) {
@@ -214,7 +255,14 @@ class Run {
           r_.events.push_back({t_, switch_text(static_cast<int>(i), forced[i])});
       }
     }
+    for (size_t k = 0; k < m_.switches().size(); ++k) {
+      const int dir = dirs[static_cast<size_t>(m_.mode_root_count()) + k];
+      if (dir != 0 && r_.events.size() < kMaxEventsKept)
+        r_.events.push_back({t_, m_.switch_description(static_cast<int>(k)) + " crossed zero " +
+                                     (dir > 0 ? "rising" : "falling")});
+    }
     update_modes(forced);
+    return settle_blocks(false, &dirs, forced);
   }
 
   // After a reset every mode is decided again from the values, except those
@@ -328,6 +376,7 @@ class Run {
         if (r_.events.size() < kMaxEventsKept) r_.events.push_back({t_, what});
       }
       for (const auto& [i, v] : updates) y_[i] = v;
+      if (!settle_blocks(false, nullptr, {})) return false;
       const std::vector<char> soon = settle_modes_after_reset();
       for (int w : fired)
         if (soon[w] && whens[w].resets_its_condition) {
@@ -347,8 +396,10 @@ class Run {
       return;
     }
     const bool fresh = !(req_.resume && st_.valid);
-    if (fresh && !m_.discrete().empty() && any_due()) {
-      if (!sample()) {
+    // A fresh run samples everything sampled (each due at t0) and asks the
+    // blocks' on_event before its first point.
+    if (fresh && (any_due() || m_.any_block_events())) {
+      if (any_due() ? !sample(true) : !settle_blocks(true, nullptr, {})) {
         record();
         return;
       }
@@ -414,6 +465,9 @@ class Run {
                 which += (which.empty() ? "" : ", ") + m_.mode_description(static_cast<int>(i));
                 break;
               }
+          for (size_t k = 0; k < m_.switches().size(); ++k)
+            if (integrator_->root_directions()[static_cast<size_t>(m_.mode_root_count()) + k] != 0)
+              which += (which.empty() ? "" : ", ") + m_.switch_description(static_cast<int>(k));
           fail("at t = " + number(t_) + " the model switched " + std::to_string(kMaxCloseRoots) +
                    " times, each within " + number(kCloseRoots * std::max(1.0, std::fabs(t_))) +
                    " s of the last (chattering" +
@@ -424,8 +478,11 @@ class Run {
           record();
           return;
         }
-        on_root();
         changed = true;
+        if (!on_root()) {
+          record();
+          return;
+        }
         if (!fire_whens(reset_here)) return;
       }
       if (t_ == tsample) {
@@ -532,6 +589,7 @@ class Run {
   const std::atomic<bool>* interrupt_;
   const std::function<void(double)>& progress_;
   ModelOde problem_;
+  BlockEvents blocks_;
   std::unique_ptr<Integrator> integrator_;
   std::vector<double> y_;
   double t_ = 0, t_start_ = 0, t_end_ = 0, dt_ = 0;
@@ -565,7 +623,7 @@ std::string prepare_run(const Model& m, RunState& st, const Overrides& parameter
                         const Overrides& initial_values, double t0) {
   st.slots = m.initial_slots();
   st.modes.assign(m.modes().size(), 0.0);
-  st.next_sample.assign(m.discrete().size(), t0);
+  st.next_sample.assign(m.discrete().size() + m.sampled_blocks().size(), t0);
   st.t = t0;
   for (const auto& [v, value] : initial_values) st.slots[m.variables()[v].slot] = value;
   set_parameters(m, st, parameters);
