@@ -23,11 +23,17 @@ clyde_room(clyde_blocks_linear blocks/linear
           linear/state_space.cpp
   PUBLIC clyde_system Eigen3::Eigen)
 
+# clyde_blocks_motor: thesis chapter 6's DC motor with Coulomb friction and
+# real sticking (dcmotor), on the block interface's events.
+clyde_room(clyde_blocks_motor blocks/motor
+  SOURCES motor/dc_motor.cpp
+  PUBLIC clyde_system)
+
 # clyde_blocks: the native blocks (arm, mq3, springbeam, import, tf, ss, the
-# beams) and their registration; they see only the interpreter's block interface.
+# beams, dcmotor) and their registration; they see only the interpreter's block interface.
 clyde_room(clyde_blocks blocks
   SOURCES arm_block.cpp mq3_block.cpp spring_beam.cpp import_block.cpp registry.cpp
-  PUBLIC clyde_blocks_arm clyde_blocks_beam clyde_blocks_linear clyde_system)
+  PUBLIC clyde_blocks_arm clyde_blocks_beam clyde_blocks_linear clyde_blocks_motor clyde_system)
 
 # update_block_tables docs/blocks.md: regenerates the doc's block tables from
 # the declarations (build/update_block_tables, beside build/clyde).

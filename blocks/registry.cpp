@@ -8,6 +8,7 @@
 #include "blocks/import_block.hpp"
 #include "blocks/linear/state_space.hpp"
 #include "blocks/linear/transfer_function.hpp"
+#include "blocks/motor/dc_motor.hpp"
 #include "blocks/mq3_block.hpp"
 #include "blocks/spring_beam.hpp"
 #include "interpreter/system/block.hpp"
@@ -67,6 +68,10 @@ void register_all() {
              return import_csv(args[0], error);
            },
        .arguments = "FILE: a CSV file, a header row of names with time first"});
+  interp::register_block(
+      {.name = "dcmotor",
+       .summary = "a DC motor with viscous and Coulomb friction that really sticks (thesis eq. 6-1)",
+       .make = &DcMotorBlock::make});
 }
 
 }  // namespace clyde::blocks

@@ -146,7 +146,7 @@ if(CLYDE_FUZZ)
   endforeach()
 endif()
 
-clyde_test_folder(blocks blocks clyde_blocks clyde_test_support)
+clyde_test_folder(blocks blocks clyde_blocks clyde_test_support clyde_session)
 
 # The prompt's line editing, typed at through a pseudo-terminal (forkpty:
 # libutil): line_reader_demo reads lines with LineReader and echoes them.
