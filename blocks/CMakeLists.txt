@@ -23,6 +23,12 @@ clyde_room(clyde_blocks_linear blocks/linear
           linear/state_space.cpp
   PUBLIC clyde_system Eigen3::Eigen)
 
+# clyde_blocks_motor: thesis chapter 6's DC motor with Coulomb friction and
+# real sticking (dcmotor), on the block interface's events.
+clyde_room(clyde_blocks_motor blocks/motor
+  SOURCES motor/dc_motor.cpp
+  PUBLIC clyde_system)
+
 # clyde_blocks_sources: signal sources (step, ramp, sine, square, pulse, prbs,
 # table), the maximal-length LFSR behind prbs, and the CSV reading and sample
 # holds that table shares with import.
@@ -39,12 +45,12 @@ clyde_room(clyde_blocks_control blocks/control
   PUBLIC clyde_system PRIVATE clyde_text)
 
 # clyde_blocks: the native blocks (arm, mq3, springbeam, import, tf, ss, the
-# beams, the sources, the controllers) and their registration; they see only
-# the interpreter's block interface.
+# beams, dcmotor, the sources, the controllers) and their registration; they
+# see only the interpreter's block interface.
 clyde_room(clyde_blocks blocks
   SOURCES arm_block.cpp mq3_block.cpp spring_beam.cpp import_block.cpp registry.cpp
-  PUBLIC clyde_blocks_arm clyde_blocks_beam clyde_blocks_linear clyde_blocks_sources
-         clyde_blocks_control clyde_system)
+  PUBLIC clyde_blocks_arm clyde_blocks_beam clyde_blocks_linear clyde_blocks_motor
+         clyde_blocks_sources clyde_blocks_control clyde_system)
 
 # update_block_tables docs/blocks.md: regenerates the doc's block tables from
 # the declarations (build/update_block_tables, beside build/clyde).

@@ -10,6 +10,7 @@
 #include "blocks/import_block.hpp"
 #include "blocks/linear/state_space.hpp"
 #include "blocks/linear/transfer_function.hpp"
+#include "blocks/motor/dc_motor.hpp"
 #include "blocks/mq3_block.hpp"
 #include "blocks/sources/prbs.hpp"
 #include "blocks/sources/pulse.hpp"
@@ -76,6 +77,10 @@ void register_all() {
              return import_csv(args[0], error);
            },
        .arguments = "FILE: a CSV file, a header row of names with time first"});
+  interp::register_block(
+      {.name = "dcmotor",
+       .summary = "a DC motor with viscous and Coulomb friction that really sticks (thesis eq. 6-1)",
+       .make = &DcMotorBlock::make});
   for (interp::BlockType source : {sources::step_type(), sources::ramp_type(), sources::sine_type(),
                                    sources::square_type(), sources::pulse_type(), sources::prbs_type(),
                                    sources::table_type()})
