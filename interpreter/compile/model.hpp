@@ -178,8 +178,9 @@ class Model {
   int mode_root_count() const { return n_roots_; }
   const std::vector<BlockEventVariable>& switches() const { return switches_; }
   const std::vector<BlockEventVariable>& block_discretes() const { return block_discretes_; }
-  // Blocks whose sampled() is true, in the model's evaluation order (of
-  // their first unit), and that position in order().
+  // Blocks whose sampled() is true, in the order they sample at one
+  // instant: after the sampled blocks whose discrete variables their inputs
+  // depend on, otherwise in the model's evaluation order (of their first unit).
   const std::vector<int>& sampled_blocks() const { return sampled_blocks_; }
   bool any_block_events() const { return any_block_events_; }
   // Where in order() a block's first unit, or a DISCRETE system's first

@@ -55,6 +55,7 @@ class ModelBuilder {
 
   // block_events.cpp
   void collect_block_events();
+  void order_sampled_blocks();
 
   // tapes.cpp
   void compile_tapes();

@@ -160,6 +160,18 @@ TEST_F(BlockEvents, AZeroOrderHoldDrivesAParsedIntegrator) {
     }
 }
 
+TEST_F(BlockEvents, ABlockSamplesAfterTheSampledBlockItReads) {
+  // b holds what a holds, both every 0.1 s; loaded first, b still samples
+  // after a at each instant, so it holds sin(t_k) too, without a period's delay.
+  write("chain.t", "CONNECTING SYSTEM chain\nu[a] = sin(t[integ])\nu[b] = held[a]\n"
+                   "v[integ] = held[b]\nEND\n");
+  ASSERT_TRUE(run("syst b=testhold a=testhold integ chain\nstore x\nsimu 0 1 0.05")) << err();
+  EXPECT_NEAR(final_value("x"), held_integral(0.1, 10), 1e-12);
+  const interp::Model& m = *session().model();
+  ASSERT_EQ(m.sampled_blocks().size(), 2u);
+  EXPECT_EQ(m.systems()[m.blocks()[m.sampled_blocks()[0]].system]->name, "a");
+}
+
 TEST_F(BlockEvents, ContinuingKeepsTheNextSampleInstant) {
   // Stopping between samples (0.55) and going on must give the same answer.
   ASSERT_TRUE(run("syst testhold integ wire\nstore x samples\nsimu 0 0.55 0.05\nsimu cont 1")) << err();
