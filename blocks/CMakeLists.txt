@@ -23,11 +23,22 @@ clyde_room(clyde_blocks_linear blocks/linear
           linear/state_space.cpp
   PUBLIC clyde_system Eigen3::Eigen)
 
+# clyde_blocks_dyngen: symbolic arm dynamics with GiNaC (issue 12): symbolic
+# arm tables, Newton-Euler and Lagrange-Euler derivations, the multiple-angle
+# form and the writers. GiNaC is included here and nowhere else; few
+# translation units, since its headers are heavy.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
+clyde_room(clyde_blocks_dyngen blocks/arm/symbolic
+  SOURCES arm/symbolic/symbolic_table.cpp arm/symbolic/derive.cpp arm/symbolic/trig_form.cpp
+          arm/symbolic/emit.cpp arm/symbolic/dyngen_tool.cpp
+  PUBLIC PkgConfig::GINAC clyde_system)
+
 # clyde_blocks: the native blocks (arm, mq3, springbeam, import, tf, ss, the
 # beams) and their registration; they see only the interpreter's block interface.
 clyde_room(clyde_blocks blocks
   SOURCES arm_block.cpp mq3_block.cpp spring_beam.cpp import_block.cpp registry.cpp
-  PUBLIC clyde_blocks_arm clyde_blocks_beam clyde_blocks_linear clyde_system)
+  PUBLIC clyde_blocks_arm clyde_blocks_beam clyde_blocks_linear clyde_blocks_dyngen clyde_system)
 
 # update_block_tables docs/blocks.md: regenerates the doc's block tables from
 # the declarations (build/update_block_tables, beside build/clyde).

@@ -1,6 +1,7 @@
 #include "blocks/registry.hpp"
 
 #include "blocks/arm_block.hpp"
+#include "blocks/arm/symbolic/dyngen_tool.hpp"
 #include "blocks/beam/beam_exact_block.hpp"
 #include "blocks/beam/beam_modal_block.hpp"
 #include "blocks/beam/beam_ritz.hpp"
@@ -15,6 +16,7 @@
 namespace clyde::blocks {
 
 void register_all() {
+  interp::register_tool(arm::symbolic::dyngen_tool());
   interp::register_block(
       {.name = "arm",
        .summary = "a serial arm from a Denavit-Hartenberg table (default: the thesis arm)",

@@ -10,7 +10,7 @@ clyde_room(clyde_text ${I}/text SOURCES text/suggest.cpp text/number_format.cpp
 # The native-block interface: all that blocks/ may see of the interpreter.
 clyde_room(clyde_system ${I}/system
            SOURCES system/block.cpp system/block_registry.cpp system/parameter_range.cpp
-                   system/block_doc.cpp system/doc_tables.cpp
+                   system/block_doc.cpp system/doc_tables.cpp system/tool_registry.cpp
            PUBLIC Eigen3::Eigen PRIVATE clyde_text)
 
 # Expression semantics: the tape's operations, the built-in functions, and
@@ -73,7 +73,7 @@ clyde_room(clyde_session ${I}/session
                    session/commands/parameter_files.cpp session/commands/run_commands.cpp
                    session/commands/result_commands.cpp session/commands/plot_commands.cpp
                    session/commands/macro_commands.cpp session/commands/help_commands.cpp
-                   session/commands/analysis_commands.cpp
+                   session/commands/analysis_commands.cpp session/commands/dyngen_commands.cpp
                    session/help_text.cpp session/progress_bar.cpp
                    ${CMAKE_CURRENT_BINARY_DIR}/help_text_data.cpp
            PUBLIC clyde_run clyde_plot clyde_lang

@@ -30,6 +30,7 @@ void on_interrupt(int sig) {
 
 void usage(std::ostream& o) {
   o << "usage: clyde [FILE.t ...] [-e COMMAND ...]\n"
+       "       clyde dyngen FILE [ne|le] [text|latex|system FILE.t]\n"
        "  FILE.t      run a command file (or the macro it defines)\n"
        "  -e COMMAND  run one command line (may be repeated)\n"
        "  with neither, commands are read from stdin (a prompt on a terminal)\n"
@@ -46,6 +47,16 @@ int main(int argc, char** argv) {
     std::string text;
   };
   std::vector<Item> items;
+  // `clyde dyngen ARGS`: the dyngen command once, then exit (its status).
+  if (argc >= 2 && std::string(argv[1]) == "dyngen") {
+    std::string line = "dyngen";
+    for (int i = 2; i < argc; ++i) line += std::string(" ") + argv[i];
+    clyde::blocks::register_all();
+    clyde::interp::Session session(std::cout, std::cerr);
+    const bool ok = session.run_line(line, "clyde dyngen", 1);
+    std::cout.flush();
+    return ok ? 0 : 1;
+  }
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "-e") {

@@ -65,6 +65,8 @@ class CommandRunner {
   // commands/macro_commands.cpp
   void let();
   void write();
+  // commands/dyngen_commands.cpp
+  void dyngen();
   // commands/help_commands.cpp
   void help();
   void stop();

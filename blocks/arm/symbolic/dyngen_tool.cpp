@@ -1,0 +1,103 @@
+// dyngen's arguments: which table, which derivation, which output.
+#include "blocks/arm/symbolic/dyngen_tool.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "blocks/arm/symbolic/derive.hpp"
+#include "blocks/arm/symbolic/emit.hpp"
+#include "blocks/arm/symbolic/symbolic_table.hpp"
+
+namespace clyde::blocks::arm::symbolic {
+
+namespace {
+
+struct Word {
+  std::string text;
+  std::size_t col;
+};
+
+std::vector<Word> words(std::string_view s) {
+  std::vector<Word> out;
+  std::size_t i = 0;
+  while (i < s.size()) {
+    while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
+    const std::size_t b = i;
+    while (i < s.size() && s[i] != ' ' && s[i] != '\t') ++i;
+    if (i > b) out.push_back({std::string(s.substr(b, i - b)), b});
+  }
+  return out;
+}
+
+interp::ToolError at(const Word& w, std::string message) {
+  return {std::move(message), w.col, w.text.size()};
+}
+
+std::optional<interp::ToolError> run(std::string_view args, std::ostream& out) {
+  const std::vector<Word> w = words(args);
+  if (w.empty())
+    return interp::ToolError{"expected an arm table file: dyngen FILE [ne|le] [text|latex|system FILE.t]",
+                             args.size(), 1};
+  std::size_t k = 1;
+  Method method = Method::NewtonEuler;
+  if (k < w.size() && (w[k].text == "ne" || w[k].text == "le")) {
+    method = w[k].text == "ne" ? Method::NewtonEuler : Method::LagrangeEuler;
+    ++k;
+  }
+  enum class Output { Text, Latex, System } output = Output::Text;
+  std::string target;
+  if (k < w.size()) {
+    const std::string& o = w[k].text;
+    if (o == "text") output = Output::Text;
+    else if (o == "latex") output = Output::Latex;
+    else if (o == "system") output = Output::System;
+    else if (o == "cpp")
+      return at(w[k], "C++ output is not implemented yet; use text, latex or system FILE.t");
+    else
+      return at(w[k], "expected ne, le, text, latex or system FILE.t, found '" + o + "'");
+    ++k;
+    if (output == Output::System) {
+      if (k >= w.size())
+        return interp::ToolError{"expected the system file to write after 'system'", args.size(), 1};
+      target = w[k++].text;
+      if (std::filesystem::path(target).extension() != ".t")
+        return at(w[k - 1], "a system file's name ends in .t, as in arm2.t");
+    }
+  }
+  if (k < w.size()) return at(w[k], "unexpected '" + w[k].text + "'");
+
+  const SymTable table = read_sym_table(w[0].text);
+  if (!table.ok()) {
+    std::string all;
+    for (const std::string& e : table.errors) all += (all.empty() ? "" : "\n") + e;
+    return at(w[0], all);
+  }
+  const Dynamics d = derive(table.chain, method);
+  if (output == Output::System) {
+    std::ostringstream text;
+    const std::string name = std::filesystem::path(target).stem().string();
+    const std::string problem = write_system(table.chain, d, method, name, w[0].text, text);
+    if (!problem.empty()) return at(w[0], problem);
+    std::ofstream file(target, std::ios::binary);
+    if (!(file << text.str()))
+      return at(w[k - 1], "cannot write '" + target + "'");
+    out << "wrote " << target << ": CONTINUOUS SYSTEM " << name << ", " << d.n << " joints, outputs M11.."
+        << 'M' << d.n << d.n << " and Q1..Q" << d.n << '\n';
+    return std::nullopt;
+  }
+  write_entries(d, method, output == Output::Latex ? Style::Latex : Style::Clyde, out);
+  return std::nullopt;
+}
+
+}  // namespace
+
+interp::ToolType dyngen_tool() {
+  return {.name = "dyngen",
+          .usage = "dyngen FILE [ne|le] [text|latex|system FILE.t]",
+          .summary = "derive an arm's M(q) and Q(q, q') symbolically from a table whose entries may "
+                     "be names",
+          .run = &run};
+}
+
+}  // namespace clyde::blocks::arm::symbolic

@@ -1,0 +1,23 @@
+// What dyngen writes from derived dynamics: the entries as plain text or
+// LaTeX, and a CONTINUOUS SYSTEM in the shape of the thesis's MQValue
+// (inputs q1..qn, qd1..qdn; outputs M11..Mnn, Q1..Qn) that `syst` loads.
+#pragma once
+
+#include <ostream>
+#include <string>
+
+#include "blocks/arm/symbolic/derive.hpp"
+#include "blocks/arm/symbolic/trig_form.hpp"
+
+namespace clyde::blocks::arm::symbolic {
+
+// "M(1,1) = ..." a line, then "Q(1) = ..." (Lagrange-Euler: also H(i,j) and
+// C(i)); every entry in the compact form of trig_form.hpp.
+void write_entries(const Dynamics& d, Method method, Style style, std::ostream& out);
+
+// The system `name`, its parameters the table's symbols with the values its
+// value lines give; "" or the message naming the symbols without a value.
+std::string write_system(const SymChain& chain, const Dynamics& d, Method method,
+                         const std::string& name, const std::string& source, std::ostream& out);
+
+}  // namespace clyde::blocks::arm::symbolic

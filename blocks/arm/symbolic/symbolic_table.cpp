@@ -1,0 +1,480 @@
+// Reading symbolic arm tables: the numeric table's line format
+// (dh_table.hpp) with every column an exact expression over names.
+#include "blocks/arm/symbolic/symbolic_table.hpp"
+
+#include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace clyde::blocks::arm::symbolic {
+
+using GiNaC::ex;
+
+const JointSymbols& joint(int i) {
+  static std::map<int, JointSymbols> table;
+  auto it = table.find(i);
+  if (it == table.end()) {
+    const std::string k = std::to_string(i);
+    it = table
+             .emplace(i, JointSymbols{GiNaC::symbol("q" + k), GiNaC::symbol("qd" + k),
+                                      GiNaC::symbol("qdd" + k), GiNaC::symbol("c" + k),
+                                      GiNaC::symbol("s" + k)})
+             .first;
+  }
+  return it->second;
+}
+
+double to_double(const ex& e) {
+  const ex v = GiNaC::evalf(e);
+  if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real()) {
+    std::ostringstream s;
+    s << "the expression " << e << " is not a real number";
+    throw std::domain_error(s.str());
+  }
+  return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+}
+
+namespace {
+
+struct Token {
+  std::string_view text;
+  int col;
+};
+
+bool reserved(const std::string& name) {
+  if (name == "pi" || name == "t") return true;
+  for (const char* p : {"qdd", "qd", "q"}) {
+    const std::size_t n = std::strlen(p);
+    if (name.size() > n && name.compare(0, n, p) == 0 &&
+        name.find_first_not_of("0123456789", n) == std::string::npos)
+      return true;
+  }
+  return false;
+}
+
+// The same grammar as the numeric table's (dh_table.cpp), over exact
+// expressions, plus names and the calls sin, cos and sqrt:
+//   sum = product {('+'|'-') product}; product = unary {('*'|'/') unary}
+//   unary = ('-'|'+') unary | power;  power = primary ['^' unary]
+//   primary = number | name | name '(' sum ')' | '(' sum ')'
+class Parser {
+ public:
+  Parser(std::string_view s, std::map<std::string, GiNaC::symbol>& symbols,
+         std::vector<GiNaC::symbol>& order)
+      : s_(s), symbols_(symbols), order_(order) {}
+
+  std::optional<ex> run(std::string& error, std::size_t& offset) {
+    ex x = sum();
+    if (!failed_ && pos_ < s_.size())
+      fail("expected an operator (+ - * / ^) or the end of the value, found '" +
+           std::string(s_.substr(pos_)) + "'");
+    if (failed_) {
+      error = error_;
+      offset = error_pos_;
+      return std::nullopt;
+    }
+    return x;
+  }
+
+ private:
+  bool at(char c) const { return pos_ < s_.size() && s_[pos_] == c; }
+  void fail(std::string m) {
+    if (failed_) return;
+    failed_ = true;
+    error_ = std::move(m);
+    error_pos_ = pos_;
+  }
+  ex sum() {
+    ex x = product();
+    while (!failed_ && (at('+') || at('-'))) {
+      const char op = s_[pos_++];
+      const ex y = product();
+      x = op == '+' ? x + y : x - y;
+    }
+    return x;
+  }
+  ex product() {
+    ex x = unary();
+    while (!failed_ && (at('*') || at('/'))) {
+      const char op = s_[pos_++];
+      const std::size_t where = pos_;
+      const ex y = unary();
+      if (op == '/' && !failed_ && y.is_zero()) {
+        pos_ = where;
+        fail("division by zero");
+      }
+      x = op == '*' ? x * y : (failed_ ? x : x / y);
+    }
+    return x;
+  }
+  ex unary() {
+    if (at('-')) return ++pos_, -unary();
+    if (at('+')) return ++pos_, unary();
+    return power();
+  }
+  ex power() {
+    const ex x = primary();
+    if (!failed_ && at('^')) {
+      ++pos_;
+      return GiNaC::pow(x, unary());
+    }
+    return x;
+  }
+  // A decimal number as an exact rational: 0.3 is 3/10, 2e-3 is 1/500.
+  ex number() {
+    GiNaC::numeric mant = 0, scale = 1;
+    bool digits = false;
+    while (pos_ < s_.size() && std::isdigit(static_cast<unsigned char>(s_[pos_]))) {
+      mant = mant * 10 + (s_[pos_++] - '0');
+      digits = true;
+    }
+    if (at('.')) {
+      ++pos_;
+      while (pos_ < s_.size() && std::isdigit(static_cast<unsigned char>(s_[pos_]))) {
+        mant = mant * 10 + (s_[pos_++] - '0');
+        scale = scale * 10;
+        digits = true;
+      }
+    }
+    if (!digits) {
+      fail("expected a number, found '" + std::string(s_.substr(pos_)) + "'");
+      return 0;
+    }
+    if (at('e') || at('E')) {
+      const std::size_t save = pos_++;
+      int sign = 1;
+      if (at('-') || at('+')) sign = s_[pos_++] == '-' ? -1 : 1;
+      int e = 0;
+      bool any = false;
+      while (pos_ < s_.size() && std::isdigit(static_cast<unsigned char>(s_[pos_])) && e < 400) {
+        e = e * 10 + (s_[pos_++] - '0');
+        any = true;
+      }
+      if (!any) {
+        pos_ = save;
+        fail("expected the exponent's digits");
+        return 0;
+      }
+      const GiNaC::numeric p = GiNaC::numeric(10).power(e);
+      return sign > 0 ? ex(mant * p / scale) : ex(mant / (scale * p));
+    }
+    return mant / scale;
+  }
+  ex primary() {
+    if (failed_) return 0;
+    if (pos_ >= s_.size()) {
+      fail("expected a number or a name, found the end of '" + std::string(s_) + "'");
+      return 0;
+    }
+    const char c = s_[pos_];
+    if (c == '(') {
+      ++pos_;
+      const ex x = sum();
+      if (!failed_ && !at(')')) fail("expected ')'");
+      if (!failed_) ++pos_;
+      return x;
+    }
+    if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') return number();
+    if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
+      const std::size_t b = pos_;
+      while (pos_ < s_.size() &&
+             (std::isalnum(static_cast<unsigned char>(s_[pos_])) || s_[pos_] == '_'))
+        ++pos_;
+      const std::string name(s_.substr(b, pos_ - b));
+      if (at('(')) {
+        if (name != "sin" && name != "cos" && name != "sqrt") {
+          pos_ = b;
+          fail("unknown function '" + name + "'; a table knows sin, cos and sqrt");
+          return 0;
+        }
+        ++pos_;
+        const ex x = sum();
+        if (!failed_ && !at(')')) fail("expected ')' to close " + name + "(");
+        if (failed_) return 0;
+        ++pos_;
+        return name == "sin" ? GiNaC::sin(x) : name == "cos" ? GiNaC::cos(x) : GiNaC::sqrt(x);
+      }
+      if (name == "pi") return GiNaC::Pi;
+      if (reserved(name)) {
+        pos_ = b;
+        fail("'" + name + "' is a joint variable or the time; name the parameter otherwise");
+        return 0;
+      }
+      auto it = symbols_.find(name);
+      if (it == symbols_.end()) {
+        it = symbols_.emplace(name, GiNaC::symbol(name)).first;
+        order_.push_back(it->second);
+      }
+      return it->second;
+    }
+    fail("expected a number or a name, found '" + std::string(s_.substr(pos_)) + "'");
+    return 0;
+  }
+
+  std::string_view s_;
+  std::map<std::string, GiNaC::symbol>& symbols_;
+  std::vector<GiNaC::symbol>& order_;
+  std::size_t pos_ = 0;
+  bool failed_ = false;
+  std::string error_;
+  std::size_t error_pos_ = 0;
+};
+
+class Reader {
+ public:
+  explicit Reader(std::string_view file) : file_(file) {}
+
+  SymTable run(std::string_view text) {
+    int n = 0;
+    std::size_t start = 0;
+    while (start < text.size()) {
+      std::size_t end = text.find('\n', start);
+      if (end == std::string_view::npos) end = text.size();
+      std::string_view line = text.substr(start, end - start);
+      if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+      line_ = ++n;
+      read_line(line);
+      start = end + 1;
+    }
+    if (out_.chain.links.empty() && out_.errors.empty())
+      error(1, "the table has no joint lines (a joint line starts with R or P)");
+    for (const auto& [name, value] : out_.chain.values)
+      if (!symbols_.count(name) || !is_used(name))
+        out_.errors.push_back(std::string(file_) + ":" + std::to_string(value_line_[name]) +
+                              ":1: error: value given for '" + name +
+                              "', which no entry of the table uses");
+    return std::move(out_);
+  }
+
+ private:
+  bool is_used(const std::string& name) const { return used_.count(name) > 0; }
+
+  void error(int col, const std::string& m) {
+    out_.errors.push_back(std::string(file_) + ":" + std::to_string(line_) + ":" +
+                          std::to_string(col) + ": error: " + m);
+  }
+
+  std::optional<ex> value(const Token& t, std::string_view name, bool count_use = true) {
+    std::string err;
+    std::size_t off = 0;
+    const std::size_t before = order_.size();
+    Parser p(t.text, symbols_, order_);
+    const auto x = p.run(err, off);
+    if (!x) {
+      error(t.col + static_cast<int>(off), err + " (in '" + std::string(name) + "')");
+      return std::nullopt;
+    }
+    if (count_use) {
+      for (std::size_t k = before; k < order_.size(); ++k) out_.chain.parameters.push_back(order_[k]);
+      for (const auto& [n, s] : symbols_)
+        if (x->has(s)) used_.insert(n);
+    }
+    return x;
+  }
+
+  std::optional<ex> column(const std::vector<Token>& t, std::size_t k, std::string_view name) {
+    if (k >= t.size()) {
+      error(end_col_, "expected a value for '" + std::string(name) + "', found the end of the line");
+      return std::nullopt;
+    }
+    return value(t[k], name);
+  }
+
+  static std::vector<Token> split(std::string_view line) {
+    std::vector<Token> out;
+    std::size_t i = 0;
+    while (i < line.size()) {
+      while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+      const std::size_t b = i;
+      while (i < line.size() && line[i] != ' ' && line[i] != '\t') ++i;
+      if (i > b) out.push_back({line.substr(b, i - b), static_cast<int>(b) + 1});
+    }
+    return out;
+  }
+
+  void read_line(std::string_view line) {
+    const std::size_t comment = line.find('"');
+    if (comment != std::string_view::npos) line = line.substr(0, comment);
+    while (!line.empty() && (line.back() == ' ' || line.back() == '\t')) line.remove_suffix(1);
+    end_col_ = static_cast<int>(line.size()) + 1;
+    const std::vector<Token> t = split(line);
+    if (t.empty()) return;
+    const std::string_view head = t[0].text;
+    if (head == "R" || head == "P") return read_joint(t);
+    if (head == "gravity") return read_vector(t, out_.chain.gravity);
+    if (head == "end_point") return read_vector(t, out_.chain.end_point);
+    if (head == "end_mass") {
+      if (!once(t[0])) return;
+      if (auto x = column(t, 1, "end_mass")) out_.chain.end_mass = *x;
+      return no_more(t, 2);
+    }
+    if (head == "value") return read_value(t);
+    error(t[0].col, "unknown line '" + std::string(head) +
+                        "'; a line starts with R, P, gravity, end_point, end_mass or value");
+  }
+
+  bool once(const Token& head) {
+    int& seen = seen_[std::string(head.text)];
+    if (seen) {
+      error(head.col, std::string(head.text) + " is given twice (first on line " +
+                          std::to_string(seen) + ")");
+      return false;
+    }
+    seen = line_;
+    return true;
+  }
+
+  void no_more(const std::vector<Token>& t, std::size_t k) {
+    if (k < t.size()) error(t[k].col, "unexpected '" + std::string(t[k].text) + "'");
+  }
+
+  void read_vector(const std::vector<Token>& t, Vec3& out) {
+    if (!once(t[0])) return;
+    const std::string name(t[0].text);
+    Vec3 v;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const auto x = column(t, k + 1, name + " " + "xyz"[k]);
+      if (!x) return;
+      v[k] = *x;
+    }
+    out = v;
+    no_more(t, 4);
+  }
+
+  void read_value(const std::vector<Token>& t) {
+    if (t.size() < 3) {
+      error(end_col_, "expected 'value NAME NUMBER'");
+      return;
+    }
+    const std::string name(t[1].text);
+    if (!std::isalpha(static_cast<unsigned char>(name[0])) || reserved(name) ||
+        name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") !=
+            std::string::npos) {
+      error(t[1].col, "'" + name + "' is not a parameter's name");
+      return;
+    }
+    if (out_.chain.values.count(name)) {
+      error(t[1].col, "a value for '" + name + "' is given twice (first on line " +
+                          std::to_string(value_line_[name]) + ")");
+      return;
+    }
+    std::map<std::string, GiNaC::symbol> none;
+    std::vector<GiNaC::symbol> none_order;
+    std::string err;
+    std::size_t off = 0;
+    Parser p(t[2].text, none, none_order);
+    const auto x = p.run(err, off);
+    if (!x) {
+      error(t[2].col + static_cast<int>(off), err);
+      return;
+    }
+    if (!none_order.empty()) {
+      error(t[2].col, "a value is a number; '" + std::string(t[2].text) + "' names a symbol");
+      return;
+    }
+    out_.chain.values[name] = *x;
+    value_line_[name] = line_;
+    no_more(t, 3);
+  }
+
+  void read_joint(const std::vector<Token>& t) {
+    static const char* kNames[11] = {"a",  "alpha", "d",  "theta", "mass", "cx",
+                                     "cy", "cz",    "Ixx", "Iyy",  "Izz"};
+    ex x[11];
+    for (std::size_t k = 0; k < 11; ++k) {
+      const auto v = column(t, k + 1, kNames[k]);
+      if (!v) return;
+      x[k] = *v;
+    }
+    SymLink l;
+    l.prismatic = t[0].text == "P";
+    l.a = x[0];
+    l.alpha = x[1];
+    l.d = x[2];
+    l.theta = x[3];
+    l.mass = x[4];
+    l.com = {x[5], x[6], x[7]};
+    l.inertia = {Vec3{x[8], 0, 0}, Vec3{0, x[9], 0}, Vec3{0, 0, x[10]}};
+    if (GiNaC::is_a<GiNaC::numeric>(l.mass) && GiNaC::ex_to<GiNaC::numeric>(l.mass).is_negative()) {
+      error(t[5].col, "link " + std::to_string(out_.chain.links.size() + 1) +
+                          ": the mass is negative; a mass cannot be negative");
+      return;
+    }
+    std::size_t k = 12;
+    if (k < t.size() && t[k].text.find('=') == std::string_view::npos) {
+      static const char* kProducts[3] = {"Ixy", "Ixz", "Iyz"};
+      ex p[3];
+      for (std::size_t j = 0; j < 3; ++j) {
+        const auto v = column(t, k + j, kProducts[j]);
+        if (!v) return;
+        p[j] = *v;
+      }
+      l.inertia[0][1] = l.inertia[1][0] = p[0];
+      l.inertia[0][2] = l.inertia[2][0] = p[1];
+      l.inertia[1][2] = l.inertia[2][1] = p[2];
+      k += 3;
+    }
+    for (; k < t.size(); ++k) {
+      const std::string_view tok = t[k].text;
+      const std::size_t eq = tok.find('=');
+      const std::string key(tok.substr(0, eq));
+      ex* target = key == "friction" ? &l.friction
+                   : key == "spring" ? &l.spring
+                   : key == "rest"   ? &l.rest
+                   : key == "damper" ? &l.damper
+                                     : nullptr;
+      if (eq == std::string_view::npos || !target) {
+        error(t[k].col, "expected a setting friction=, spring=, rest= or damper=, found '" +
+                            std::string(tok) + "'");
+        return;
+      }
+      const auto v = value({tok.substr(eq + 1), t[k].col + static_cast<int>(eq) + 1}, key);
+      if (!v) return;
+      *target = *v;
+    }
+    out_.chain.links.push_back(l);
+  }
+
+  std::string_view file_;
+  SymTable out_;
+  int line_ = 0, end_col_ = 1;
+  std::map<std::string, int> seen_, value_line_;
+  std::map<std::string, GiNaC::symbol> symbols_;
+  std::vector<GiNaC::symbol> order_;
+  std::set<std::string> used_;
+};
+
+}  // namespace
+
+GiNaC::ex parse_expression(std::string_view text, std::map<std::string, GiNaC::symbol>& symbols) {
+  std::vector<GiNaC::symbol> order;
+  std::string err;
+  std::size_t off = 0;
+  Parser p(text, symbols, order);
+  const auto x = p.run(err, off);
+  if (!x) throw std::invalid_argument(std::to_string(off + 1) + ": " + err);
+  return *x;
+}
+
+SymTable parse_sym_table(std::string_view text, std::string_view file_name) {
+  return Reader(file_name).run(text);
+}
+
+SymTable read_sym_table(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    SymTable out;
+    out.errors.push_back(path + ": error: cannot open the file (" + std::strerror(errno) + ")");
+    return out;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_sym_table(text.str(), path);
+}
+
+}  // namespace clyde::blocks::arm::symbolic
