@@ -1,6 +1,7 @@
 // The writers of emit.hpp.
 #include "blocks/arm/symbolic/emit.hpp"
 
+#include <cctype>
 #include <sstream>
 
 namespace clyde::blocks::arm::symbolic {
@@ -52,12 +53,26 @@ std::string write_system(const SymChain& chain, const Dynamics& d, Method method
     return "the table gives no value for " + missing +
            "; a system needs one for each (add a line 'value NAME NUMBER')";
   const int n = d.n;
+  // Clyde's names ignore case: a table symbol may not be an input or output.
+  for (const GiNaC::symbol& p : chain.parameters) {
+    std::string low = p.get_name();
+    for (char& ch : low) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    for (int i = 0; i < n; ++i) {
+      std::vector<std::string> taken = {"theta" + idx(i), "thetadot" + idx(i), "q" + idx(i)};
+      for (int j = 0; j < n; ++j) taken.push_back("m" + idx(i) + idx(j));
+      for (const std::string& t : taken)
+        if (low == t)
+          return "the table's symbol " + p.get_name() +
+                 " is also a name of the system (Clyde's names ignore case); rename it";
+    }
+  }
   out << "\" tau = M(q) q'' + Q(q, q') of the arm in " << source << ",\n\" derived by "
       << (method == Method::NewtonEuler ? "Newton-Euler" : "Lagrange-Euler")
       << " by Clyde's dyngen; regenerate it rather than edit it.\n";
+  out << "\" Inputs: the joint positions theta_i (rad, or m for a prismatic joint) and rates.\n";
   out << "CONTINUOUS SYSTEM " << name << "\nINPUT";
-  for (int i = 0; i < n; ++i) out << " q" << idx(i);
-  for (int i = 0; i < n; ++i) out << " qd" << idx(i);
+  for (int i = 0; i < n; ++i) out << " theta" << idx(i);
+  for (int i = 0; i < n; ++i) out << " thetadot" << idx(i);
   out << "\nOUTPUT";
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) out << " M" << idx(i) << idx(j);
@@ -65,15 +80,18 @@ std::string write_system(const SymChain& chain, const Dynamics& d, Method method
   out << "\nTIME t\n";
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
-      out << 'M' << idx(i) << idx(j) << " = " << format(compact(d.M(i, j), n), Style::Clyde) << '\n';
+      out << 'M' << idx(i) << idx(j) << " = " << format(compact(d.M(i, j), n), Style::System) << '\n';
   for (int i = 0; i < n; ++i)
     out << 'Q' << idx(i) << " = "
-        << format(compact(d.q[static_cast<std::size_t>(i)], n), Style::Clyde) << '\n';
+        << format(compact(d.q[static_cast<std::size_t>(i)], n), Style::System) << '\n';
   for (const GiNaC::symbol& p : chain.parameters) {
     std::ostringstream v;
     v << chain.values.at(p.get_name()).subs(GiNaC::Pi == GiNaC::symbol("pi"));
     out << p.get_name() << ": " << v.str() << '\n';
   }
+  out << "\" the inputs' defaults, used while nothing connects them\n";
+  for (int i = 0; i < n; ++i) out << "theta" << idx(i) << ": 0\n";
+  for (int i = 0; i < n; ++i) out << "thetadot" << idx(i) << ": 0\n";
   out << "END\n";
   return "";
 }

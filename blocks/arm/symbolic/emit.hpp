@@ -1,6 +1,6 @@
 // What dyngen writes from derived dynamics: the entries as plain text or
 // LaTeX, and a CONTINUOUS SYSTEM in the shape of the thesis's MQValue
-// (inputs q1..qn, qd1..qdn; outputs M11..Mnn, Q1..Qn) that `syst` loads.
+// (inputs theta1..thetan, thetadot1..thetadotn; outputs M11..Mnn, Q1..Qn) that `syst` loads.
 #pragma once
 
 #include <ostream>

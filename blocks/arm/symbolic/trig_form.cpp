@@ -67,13 +67,15 @@ std::string angle_text(const std::vector<int>& k, Style style) {
     if (m == 0) continue;
     if (m < 0) inner += "-";
     else if (terms) inner += "+";
-    if (std::abs(m) != 1) inner += std::to_string(std::abs(m)) + (style == Style::Clyde ? "*" : "");
-    inner += style == Style::Clyde ? "q" + std::to_string(i + 1) : "\\theta_{" + std::to_string(i + 1) + "}";
+    const bool latex = style == Style::Latex;
+    if (std::abs(m) != 1) inner += std::to_string(std::abs(m)) + (latex ? "" : "*");
+    const std::string k1 = std::to_string(i + 1);
+    inner += latex ? "\\theta_{" + k1 + "}" : style == Style::System ? "theta" + k1 : "q" + k1;
     ++terms;
   }
   if (g == 1) return inner;
   const std::string gs = std::to_string(g);
-  if (style == Style::Clyde) return gs + "*" + (terms > 1 ? "(" + inner + ")" : inner);
+  if (style != Style::Latex) return gs + "*" + (terms > 1 ? "(" + inner + ")" : inner);
   return gs + (terms > 1 ? "(" + inner + ")" : inner);
 }
 
@@ -82,6 +84,13 @@ std::string text_of(const ex& e, Style style) {
   std::ostringstream out;
   if (style == Style::Clyde) {
     out << e.subs(GiNaC::Pi == GiNaC::symbol("pi"));
+  } else if (style == Style::System) {
+    GiNaC::exmap m{{GiNaC::Pi, GiNaC::symbol("pi")}};
+    for (int i = 1; i <= 12; ++i) {
+      m[joint(i).q] = GiNaC::symbol("theta" + std::to_string(i));
+      m[joint(i).qd] = GiNaC::symbol("thetadot" + std::to_string(i));
+    }
+    out << e.subs(m);
   } else {
     GiNaC::exmap m;
     for (int i = 1; i <= 12; ++i) {
@@ -207,17 +216,17 @@ std::string format(const CompactForm& f, Style style) {
     if (constant) {
       piece = c;
     } else {
-      const std::string fn = style == Style::Clyde ? (t.sine ? "sin" : "cos")
-                                                   : (t.sine ? "\\sin" : "\\cos");
+      const bool latex = style == Style::Latex;
+      const std::string fn = !latex ? (t.sine ? "sin" : "cos") : (t.sine ? "\\sin" : "\\cos");
       const std::string arg = angle_text(t.k, style);
-      const std::string trig = style == Style::Clyde || arg.find_first_of("+-(") != std::string::npos
+      const std::string trig = !latex || arg.find_first_of("+-(") != std::string::npos
                                    ? fn + "(" + arg + ")"
                                    : fn + " " + arg;
       const bool sum = GiNaC::is_a<GiNaC::add>(t.coeff);
       if (t.coeff.is_equal(1)) piece = trig;
       else if (t.coeff.is_equal(-1)) piece = "-" + trig;
-      else if (sum) piece = "(" + c + ")" + (style == Style::Clyde ? "*" : " ") + trig;
-      else piece = c + (style == Style::Clyde ? "*" : " ") + trig;
+      else if (sum) piece = "(" + c + ")" + (latex ? " " : "*") + trig;
+      else piece = c + (latex ? " " : "*") + trig;
     }
     if (!s.empty() && piece[0] != '-') s += "+";
     s += piece;

@@ -38,7 +38,9 @@ GiNaC::ex laurent(const GiNaC::ex& e, int joints);
 // The form back as an expression in cos(k.q), sin(k.q) of the symbols q_i.
 GiNaC::ex to_ex(const CompactForm& f);
 
-enum class Style { Clyde, Latex };
+// Clyde: q1, qd1 as in the text output; System: theta1, thetadot1 as the
+// thesis's MQValue names them (Clyde's names ignore case, so q1 would be Q1).
+enum class Style { Clyde, System, Latex };
 
 // "(4*m3*l2*l3*cos(q3)+...)/8" (Clyde's expression syntax, pi written
 // pi), or the LaTeX of it (q_i as \theta_i, q'_i as \dot\theta_i).
