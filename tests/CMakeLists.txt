@@ -77,6 +77,9 @@ if(CLYDE_BENCH)
   # come from running it alone.
   add_test(NAME bench.three_link COMMAND three_link_bench --benchmark_min_time=0.01)
   set_tests_properties(bench.three_link PROPERTIES LABELS bench)
+  # dyngen's generation time and expression size, NE against LE, 2..6 links.
+  add_executable(dyngen_bench bench/dyngen_bench.cpp)
+  target_link_libraries(dyngen_bench PRIVATE clyde_blocks_dyngen benchmark::benchmark)
   add_executable(arm_bench bench/arm_bench.cpp blocks/support/random_chain.cpp)
   target_link_libraries(arm_bench PRIVATE clyde_blocks_arm clyde_test_tree benchmark::benchmark)
   add_test(NAME bench.arm COMMAND arm_bench --benchmark_min_time=0.01)

@@ -1,6 +1,8 @@
 // The multiple-angle form of trig_form.hpp.
 #include "blocks/arm/symbolic/trig_form.hpp"
 
+#include <cctype>
+#include <algorithm>
 #include <map>
 #include <numeric>
 #include <sstream>
@@ -41,14 +43,13 @@ void split(const ex& term, int n, std::vector<int>& k, ex& rest) {
     one(term);
 }
 
+std::string text_of(const ex& e, Style style);
+
 // The shorter of the expanded coefficient and its factorisation.
 ex shortest(const ex& e) {
   if (e.nops() > 80) return e;  // factoring a long sum costs more than it saves
   const ex f = GiNaC::factor(e);
-  std::ostringstream a, b;
-  a << e;
-  b << f;
-  return b.str().size() < a.str().size() ? f : e;
+  return text_of(f, Style::Clyde).size() < text_of(e, Style::Clyde).size() ? f : e;
 }
 
 ex angle(const std::vector<int>& k) {
@@ -79,29 +80,160 @@ std::string angle_text(const std::vector<int>& k, Style style) {
   return gs + (terms > 1 ? "(" + inner + ")" : inner);
 }
 
-// Clyde writes pi as pi; q'_i as \dot\theta_i in LaTeX.
-std::string text_of(const ex& e, Style style) {
-  std::ostringstream out;
-  if (style == Style::Clyde) {
-    out << e.subs(GiNaC::Pi == GiNaC::symbol("pi"));
-  } else if (style == Style::System) {
-    GiNaC::exmap m{{GiNaC::Pi, GiNaC::symbol("pi")}};
-    for (int i = 1; i <= 12; ++i) {
-      m[joint(i).q] = GiNaC::symbol("theta" + std::to_string(i));
-      m[joint(i).qd] = GiNaC::symbol("thetadot" + std::to_string(i));
-    }
-    out << e.subs(m);
-  } else {
-    GiNaC::exmap m;
-    for (int i = 1; i <= 12; ++i) {
-      m[joint(i).q] = GiNaC::symbol("\\theta_{" + std::to_string(i) + "}");
-      m[joint(i).qd] = GiNaC::symbol("\\dot\\theta_{" + std::to_string(i) + "}");
-    }
-    out << GiNaC::latex << e.subs(m);
-  }
-  return out.str();
-}
+// Writing expressions in an order of our own: GiNaC orders the terms of
+// sums and products by hashes that change from run to run (they depend on
+// addresses), so its printer would write the same entry differently each
+// time. Terms are sorted by their text without sign, factors numbers first
+// and then by text; a factored sum whose first term is negative is negated
+// (the sign goes to the coefficient), so the text is a function of the
+// expression alone.
+class Printer {
+ public:
+  explicit Printer(Style style) : style_(style) {}
 
+  std::string operator()(const ex& e) const { return text(e); }
+
+ private:
+  bool latex() const { return style_ == Style::Latex; }
+
+  std::string name(const GiNaC::symbol& s) const {
+    const std::string n = s.get_name();
+    for (int i = 1; i <= 12; ++i) {
+      const std::string k = std::to_string(i);
+      if (s.is_equal(joint(i).q))
+        return latex() ? "\\theta_{" + k + "}" : style_ == Style::System ? "theta" + k : n;
+      if (s.is_equal(joint(i).qd))
+        return latex() ? "\\dot\\theta_{" + k + "}" : style_ == Style::System ? "thetadot" + k : n;
+    }
+    if (!latex()) return n;
+    std::size_t k = 0;  // l2, I3X are l_{2}, I_{3X}: letters, then the subscript
+    while (k < n.size() && std::isalpha(static_cast<unsigned char>(n[k]))) ++k;
+    if (k == 0 || k == n.size()) return n;
+    return n.substr(0, k) + "_{" + n.substr(k) + "}";
+  }
+
+  std::string number(const GiNaC::numeric& x) const {
+    std::ostringstream o;
+    if (latex() && !x.is_integer()) {
+      o << "\\frac{" << x.numer() << "}{" << x.denom() << "}";
+      return o.str();
+    }
+    o << x;
+    return o.str();
+  }
+
+  static bool negative(const ex& e) {
+    if (GiNaC::is_a<GiNaC::numeric>(e)) return GiNaC::ex_to<GiNaC::numeric>(e).is_negative();
+    if (GiNaC::is_a<GiNaC::mul>(e)) {
+      const ex c = e.op(e.nops() - 1);
+      return GiNaC::is_a<GiNaC::numeric>(c) && GiNaC::ex_to<GiNaC::numeric>(c).is_negative();
+    }
+    return false;
+  }
+
+  // A sum's terms, each as (negative, text of its magnitude), sorted.
+  std::vector<std::pair<bool, std::string>> terms(const ex& e) const {
+    std::vector<std::pair<bool, std::string>> out;
+    for (std::size_t i = 0; i < e.nops(); ++i) {
+      const ex t = e.op(i);
+      const bool neg = negative(t);
+      out.emplace_back(neg, text(neg ? ex(-t) : t));
+    }
+    std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) {
+      return std::make_pair(a.second.size(), a.second) > std::make_pair(b.second.size(), b.second);
+    });
+    return out;
+  }
+
+  std::string sum(const std::vector<std::pair<bool, std::string>>& t) const {
+    std::string s;
+    for (std::size_t i = 0; i < t.size(); ++i) s += (t[i].first ? "-" : i ? "+" : "") + t[i].second;
+    return s;
+  }
+
+  std::string factor_text(const ex& f) const {
+    const std::string t = text(f);
+    if (GiNaC::is_a<GiNaC::add>(f)) return latex() ? "\\left(" + t + "\\right)" : "(" + t + ")";
+    return t;
+  }
+
+  std::string product(const ex& e) const {
+    GiNaC::numeric c = 1;
+    std::vector<std::string> num, den;
+    for (std::size_t i = 0; i < e.nops(); ++i) {
+      ex f = e.op(i);
+      if (GiNaC::is_a<GiNaC::numeric>(f)) {
+        c *= GiNaC::ex_to<GiNaC::numeric>(f);
+        continue;
+      }
+      if (GiNaC::is_a<GiNaC::add>(f)) {
+        const auto t = terms(f);
+        if (!t.empty() && t[0].first) {  // lead with a positive term
+          f = -f;
+          c = -c;
+        }
+      }
+      if (GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::numeric>(f.op(1)) &&
+          GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_negative())
+        den.push_back(factor_text(GiNaC::pow(f.op(0), -f.op(1))));
+      else
+        num.push_back(factor_text(f));
+    }
+    std::sort(num.begin(), num.end());
+    std::sort(den.begin(), den.end());
+    const std::string times = latex() ? " " : "*";
+    std::string s;
+    if (c.is_negative()) s = "-";
+    const GiNaC::numeric a = abs(c);
+    if (a != 1 || num.empty()) s += number(a.numer()) ;
+    for (const std::string& n : num) s += (s.empty() || s == "-" ? "" : times) + n;
+    GiNaC::numeric d = a.denom();
+    if (d != 1 || !den.empty()) {
+      std::string below = d != 1 ? number(d) : "";
+      for (const std::string& n : den) below += (below.empty() ? "" : times) + n;
+      if (latex()) return "\\frac{" + s + "}{" + below + "}";
+      s += "/" + (den.size() + (d != 1) > 1 ? "(" + below + ")" : below);
+    }
+    return s;
+  }
+
+  std::string text(const ex& e) const {
+    if (GiNaC::is_a<GiNaC::numeric>(e)) return number(GiNaC::ex_to<GiNaC::numeric>(e));
+    if (GiNaC::is_a<GiNaC::symbol>(e)) return name(GiNaC::ex_to<GiNaC::symbol>(e));
+    if (GiNaC::is_a<GiNaC::constant>(e)) return latex() ? "\\pi" : "pi";
+    if (GiNaC::is_a<GiNaC::add>(e)) return sum(terms(e));
+    if (GiNaC::is_a<GiNaC::mul>(e)) return product(e);
+    if (GiNaC::is_a<GiNaC::power>(e)) {
+      const ex b = e.op(0), x = e.op(1);
+      if (GiNaC::is_a<GiNaC::numeric>(x) && GiNaC::ex_to<GiNaC::numeric>(x).is_negative())
+        return product(GiNaC::mul(e, 1).hold());
+      if (x.is_equal(GiNaC::numeric(1, 2)))
+        return latex() ? "\\sqrt{" + text(b) + "}" : "sqrt(" + text(b) + ")";
+      const bool wrap = !GiNaC::is_a<GiNaC::symbol>(b) && !(GiNaC::is_a<GiNaC::numeric>(b) &&
+                                                           GiNaC::ex_to<GiNaC::numeric>(b).is_pos_integer());
+      const std::string base = wrap ? (latex() ? "\\left(" + text(b) + "\\right)" : "(" + text(b) + ")")
+                                    : text(b);
+      const std::string ex_text = text(x);
+      if (latex()) return base + "^{" + ex_text + "}";
+      return base + "^" + (GiNaC::is_a<GiNaC::numeric>(x) && GiNaC::ex_to<GiNaC::numeric>(x).is_integer()
+                               ? ex_text
+                               : "(" + ex_text + ")");
+    }
+    if (GiNaC::is_a<GiNaC::function>(e)) {
+      const std::string fn = GiNaC::ex_to<GiNaC::function>(e).get_name();
+      std::string args;
+      for (std::size_t i = 0; i < e.nops(); ++i) args += (i ? "," : "") + text(e.op(i));
+      return latex() ? "\\" + fn + "\\left(" + args + "\\right)" : fn + "(" + args + ")";
+    }
+    std::ostringstream o;  // nothing else arises in a derivation
+    o << e;
+    return o.str();
+  }
+
+  Style style_;
+};
+
+std::string text_of(const ex& e, Style style) { return Printer(style)(e); }
 
 // cos(k.q) and sin(k.q) as Laurent monomials: e^(i k.q) = prod z_i^k_i.
 struct TrigToZ : GiNaC::map_function {
