@@ -106,6 +106,28 @@ TEST(Dyngen, NewtonEulerEqualsLagrangeEulerSymbolicallyUpToFourLinks) {
   }
 }
 
+TEST(Dyngen, TableErrorsNameLineAndColumn) {
+  const auto first_error = [](const std::string& text) {
+    const SymTable t = parse_sym_table(text, "arm.dh");
+    return t.errors.empty() ? std::string() : t.errors[0];
+  };
+  EXPECT_EQ(first_error("R l1 0 0 0 m1 0 0 0 0 0 (\n"),
+            "arm.dh:1:26: error: expected a number or a name, found the end of '(' (in 'Izz')");
+  EXPECT_EQ(first_error("R q1 0 0 0 m 0 0 0 0 0 0\n"),
+            "arm.dh:1:3: error: 'q1' is a joint variable or the time; name the parameter otherwise "
+            "(in 'a')");
+  EXPECT_EQ(first_error("R l 0 0 0 m 0 0 0 0 0 0\nspeed 3\n"),
+            "arm.dh:2:1: error: unknown line 'speed'; a line starts with R, P, gravity, end_point, "
+            "end_mass or value");
+  EXPECT_EQ(first_error("R l 0 0 0 m 0 0 0 0 0 0\nvalue k 2\n"),
+            "arm.dh:2:1: error: value given for 'k', which no entry of the table uses");
+  EXPECT_EQ(first_error("R l 0 0 0 -1 0 0 0 0 0 0\n"),
+            "arm.dh:1:11: error: link 1: the mass is negative; a mass cannot be negative");
+  EXPECT_EQ(first_error("R l 0 0 0 m 0 0 0 0 0 0 tan(l)\n").substr(0, 12), "arm.dh:1:25:");
+  EXPECT_EQ(first_error("\" nothing\n"),
+            "arm.dh:1:1: error: the table has no joint lines (a joint line starts with R or P)");
+}
+
 // --- against the arm block's numerics ---------------------------------------
 
 // A double as the exact binary rational it is.

@@ -45,21 +45,22 @@ std::optional<interp::ToolError> run(std::string_view args, std::ostream& out) {
     method = w[k].text == "ne" ? Method::NewtonEuler : Method::LagrangeEuler;
     ++k;
   }
-  enum class Output { Text, Latex, System } output = Output::Text;
+  enum class Output { Text, Latex, System, Motion } output = Output::Text;
   std::string target;
   if (k < w.size()) {
     const std::string& o = w[k].text;
     if (o == "text") output = Output::Text;
     else if (o == "latex") output = Output::Latex;
     else if (o == "system") output = Output::System;
+    else if (o == "motion") output = Output::Motion;
     else if (o == "cpp")
-      return at(w[k], "C++ output is not implemented yet; use text, latex or system FILE.t");
+      return at(w[k], "C++ output is not implemented yet; use text, latex, system FILE.t or motion FILE.t");
     else
-      return at(w[k], "expected ne, le, text, latex or system FILE.t, found '" + o + "'");
+      return at(w[k], "expected ne, le, text, latex, system FILE.t or motion FILE.t, found '" + o + "'");
     ++k;
-    if (output == Output::System) {
+    if (output == Output::System || output == Output::Motion) {
       if (k >= w.size())
-        return interp::ToolError{"expected the system file to write after 'system'", args.size(), 1};
+        return interp::ToolError{"expected the system file to write after '" + o + "'", args.size(), 1};
       target = w[k++].text;
       if (std::filesystem::path(target).extension() != ".t")
         return at(w[k - 1], "a system file's name ends in .t, as in arm2.t");
@@ -74,16 +75,22 @@ std::optional<interp::ToolError> run(std::string_view args, std::ostream& out) {
     return at(w[0], all);
   }
   const Dynamics d = derive(table.chain, method);
-  if (output == Output::System) {
+  if (output == Output::System || output == Output::Motion) {
     std::ostringstream text;
     const std::string name = std::filesystem::path(target).stem().string();
-    const std::string problem = write_system(table.chain, d, method, name, w[0].text, text);
+    const std::string problem =
+        output == Output::System ? write_system(table.chain, d, method, name, w[0].text, text)
+                                 : write_motion_system(table.chain, d, method, name, w[0].text, text);
     if (!problem.empty()) return at(w[0], problem);
     std::ofstream file(target, std::ios::binary);
     if (!(file << text.str()))
       return at(w[k - 1], "cannot write '" + target + "'");
-    out << "wrote " << target << ": CONTINUOUS SYSTEM " << name << ", " << d.n << " joints, outputs M11.."
-        << 'M' << d.n << d.n << " and Q1..Q" << d.n << '\n';
+    out << "wrote " << target << ": CONTINUOUS SYSTEM " << name << ", " << d.n << " joints, ";
+    if (output == Output::System)
+      out << "outputs M11..M" << d.n << d.n << " and Q1..Q" << d.n << '\n';
+    else
+      out << "states theta1..theta" << d.n << " and thetadot1..thetadot" << d.n << ", inputs tau1..tau"
+          << d.n << '\n';
     return std::nullopt;
   }
   write_entries(d, method, output == Output::Latex ? Style::Latex : Style::Clyde, out);
@@ -94,7 +101,7 @@ std::optional<interp::ToolError> run(std::string_view args, std::ostream& out) {
 
 interp::ToolType dyngen_tool() {
   return {.name = "dyngen",
-          .usage = "dyngen FILE [ne|le] [text|latex|system FILE.t]",
+          .usage = "dyngen FILE [ne|le] [text|latex|system FILE.t|motion FILE.t]",
           .summary = "derive an arm's M(q) and Q(q, q') symbolically from a table whose entries may "
                      "be names",
           .run = &run};

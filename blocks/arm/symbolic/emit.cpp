@@ -1,6 +1,7 @@
 // The writers of emit.hpp.
 #include "blocks/arm/symbolic/emit.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <sstream>
 
@@ -44,8 +45,12 @@ void write_entries(const Dynamics& d, Method method, Style style, std::ostream& 
   if (style == Style::Latex) out << "\\end{align*}\n";
 }
 
-std::string write_system(const SymChain& chain, const Dynamics& d, Method method,
-                         const std::string& name, const std::string& source, std::ostream& out) {
+namespace {
+
+enum class Shape { MQ, Motion };
+
+std::string write(const SymChain& chain, const Dynamics& d, Method method, const std::string& name,
+                  const std::string& source, std::ostream& out, Shape shape) {
   std::string missing;
   for (const GiNaC::symbol& p : chain.parameters)
     if (!chain.values.count(p.get_name())) missing += (missing.empty() ? "" : ", ") + p.get_name();
@@ -58,7 +63,10 @@ std::string write_system(const SymChain& chain, const Dynamics& d, Method method
     std::string low = p.get_name();
     for (char& ch : low) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
     for (int i = 0; i < n; ++i) {
-      std::vector<std::string> taken = {"theta" + idx(i), "thetadot" + idx(i), "q" + idx(i)};
+      std::vector<std::string> taken = {"theta" + idx(i), "thetadot" + idx(i), "q" + idx(i),
+                                        "tau" + idx(i), "dtheta" + idx(i), "dthetadot" + idx(i),
+                                        "r" + idx(i), "y" + idx(i)};
+      for (int j = 0; j < n; ++j) taken.push_back("l" + idx(i) + idx(j));
       for (int j = 0; j < n; ++j) taken.push_back("m" + idx(i) + idx(j));
       for (const std::string& t : taken)
         if (low == t)
@@ -69,14 +77,29 @@ std::string write_system(const SymChain& chain, const Dynamics& d, Method method
   out << "\" tau = M(q) q'' + Q(q, q') of the arm in " << source << ",\n\" derived by "
       << (method == Method::NewtonEuler ? "Newton-Euler" : "Lagrange-Euler")
       << " by Clyde's dyngen; regenerate it rather than edit it.\n";
-  out << "\" Inputs: the joint positions theta_i (rad, or m for a prismatic joint) and rates.\n";
-  out << "CONTINUOUS SYSTEM " << name << "\nINPUT";
-  for (int i = 0; i < n; ++i) out << " theta" << idx(i);
-  for (int i = 0; i < n; ++i) out << " thetadot" << idx(i);
-  out << "\nOUTPUT";
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) out << " M" << idx(i) << idx(j);
-  for (int i = 0; i < n; ++i) out << " Q" << idx(i);
+  out << "\" theta_i: joint i's position (rad, or m for a prismatic joint); thetadot_i its rate.\n";
+  out << "CONTINUOUS SYSTEM " << name << "\n";
+  if (shape == Shape::MQ) {
+    out << "INPUT";
+    for (int i = 0; i < n; ++i) out << " theta" << idx(i);
+    for (int i = 0; i < n; ++i) out << " thetadot" << idx(i);
+    out << "\nOUTPUT";
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) out << " M" << idx(i) << idx(j);
+    for (int i = 0; i < n; ++i) out << " Q" << idx(i);
+  } else {
+    out << "INPUT";
+    for (int i = 0; i < n; ++i) out << " tau" << idx(i);
+    out << "\nSTATE";
+    for (int i = 0; i < n; ++i) out << " theta" << idx(i);
+    for (int i = 0; i < n; ++i) out << " thetadot" << idx(i);
+    out << "\nDER";
+    for (int i = 0; i < n; ++i) out << " dtheta" << idx(i);
+    for (int i = 0; i < n; ++i) out << " dthetadot" << idx(i);
+    out << "\nOUTPUT";
+    for (int i = 0; i < n; ++i) out << " theta" << idx(i);
+    for (int i = 0; i < n; ++i) out << " thetadot" << idx(i);
+  }
   out << "\nTIME t\n";
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
@@ -89,11 +112,55 @@ std::string write_system(const SymChain& chain, const Dynamics& d, Method method
     v << chain.values.at(p.get_name()).subs(GiNaC::Pi == GiNaC::symbol("pi"));
     out << p.get_name() << ": " << v.str() << '\n';
   }
-  out << "\" the inputs' defaults, used while nothing connects them\n";
+  if (shape == Shape::Motion) {
+    // M = L L' (M is symmetric positive definite), then L y = tau - Q and
+    // L' q'' = y; entries of L below the diagonal only.
+    out << "\" q'' = M^-1 (tau - Q): M = L L' (Cholesky), L y = tau - Q, L' q'' = y\n";
+    auto L = [&](int i, int j) { return "L" + idx(i) + idx(j); };
+    auto M = [&](int i, int j) { return "M" + idx(std::max(i, j)) + idx(std::min(i, j)); };
+    for (int j = 0; j < n; ++j) {
+      out << L(j, j) << " = sqrt(" << M(j, j);
+      for (int k = 0; k < j; ++k) out << "-" << L(j, k) << "^2";
+      out << ")\n";
+      for (int i = j + 1; i < n; ++i) {
+        out << L(i, j) << " = (" << M(i, j);
+        for (int k = 0; k < j; ++k) out << "-" << L(i, k) << "*" << L(j, k);
+        out << ")/" << L(j, j) << '\n';
+      }
+    }
+    for (int i = 0; i < n; ++i) {
+      out << 'y' << idx(i) << " = (tau" << idx(i) << "-Q" << idx(i);
+      for (int k = 0; k < i; ++k) out << "-" << L(i, k) << "*y" << idx(k);
+      out << ")/" << L(i, i) << '\n';
+    }
+    for (int i = n - 1; i >= 0; --i) {
+      out << "dthetadot" << idx(i) << " = (y" << idx(i);
+      for (int k = i + 1; k < n; ++k) out << "-" << L(k, i) << "*dthetadot" << idx(k);
+      out << ")/" << L(i, i) << '\n';
+    }
+    for (int i = 0; i < n; ++i) out << "dtheta" << idx(i) << " = thetadot" << idx(i) << '\n';
+    out << "\" the torques' defaults and the initial state\n";
+    for (int i = 0; i < n; ++i) out << "tau" << idx(i) << ": 0\n";
+  } else {
+    out << "\" the inputs' defaults, used while nothing connects them\n";
+  }
   for (int i = 0; i < n; ++i) out << "theta" << idx(i) << ": 0\n";
   for (int i = 0; i < n; ++i) out << "thetadot" << idx(i) << ": 0\n";
   out << "END\n";
   return "";
+}
+
+}  // namespace
+
+std::string write_system(const SymChain& chain, const Dynamics& d, Method method,
+                         const std::string& name, const std::string& source, std::ostream& out) {
+  return write(chain, d, method, name, source, out, Shape::MQ);
+}
+
+std::string write_motion_system(const SymChain& chain, const Dynamics& d, Method method,
+                                const std::string& name, const std::string& source,
+                                std::ostream& out) {
+  return write(chain, d, method, name, source, out, Shape::Motion);
 }
 
 }  // namespace clyde::blocks::arm::symbolic

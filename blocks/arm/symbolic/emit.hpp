@@ -20,4 +20,12 @@ void write_entries(const Dynamics& d, Method method, Style style, std::ostream& 
 std::string write_system(const SymChain& chain, const Dynamics& d, Method method,
                          const std::string& name, const std::string& source, std::ostream& out);
 
+// The system that integrates q'' itself: STATE theta_i thetadot_i, INPUT
+// tau_i (default 0), M and Q as above, and q'' = M^-1 (tau - Q) by a
+// Cholesky factorisation written out as assignments (L_ij, then the two
+// triangular solves), so no symbolic inverse is formed.
+std::string write_motion_system(const SymChain& chain, const Dynamics& d, Method method,
+                                const std::string& name, const std::string& source,
+                                std::ostream& out);
+
 }  // namespace clyde::blocks::arm::symbolic
