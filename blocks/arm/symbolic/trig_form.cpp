@@ -48,7 +48,28 @@ std::string text_of(const ex& e, Style style);
 // The shorter of the expanded coefficient and its factorisation.
 ex shortest(const ex& e) {
   if (e.nops() > 80) return e;  // factoring a long sum costs more than it saves
-  const ex f = GiNaC::factor(e);
+  // factor() may leave a factor partly grouped ((4*m3+m2)*l2^2+...) or
+  // not, from run to run; its irreducible factors expanded, their integer
+  // content pulled out, are unique (the printer fixes their signs).
+  const ex raw = GiNaC::factor(e);
+  ex f = 1;
+  auto one = [&](const ex& x) {
+    if (GiNaC::is_a<GiNaC::power>(x) && GiNaC::is_a<GiNaC::add>(x.op(0).expand())) {
+      const ex b = x.op(0).expand();
+      const GiNaC::numeric c = b.integer_content();
+      f *= GiNaC::pow(c, x.op(1)) * GiNaC::pow((b / c).expand(), x.op(1));
+    } else if (GiNaC::is_a<GiNaC::add>(x)) {
+      const ex b = x.expand();
+      const GiNaC::numeric c = b.integer_content();
+      f *= c * (b / c).expand();
+    } else {
+      f *= x;
+    }
+  };
+  if (GiNaC::is_a<GiNaC::mul>(raw))
+    for (std::size_t i = 0; i < raw.nops(); ++i) one(raw.op(i));
+  else
+    one(raw);
   return text_of(f, Style::Clyde).size() < text_of(e, Style::Clyde).size() ? f : e;
 }
 
