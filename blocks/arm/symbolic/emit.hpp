@@ -1,0 +1,31 @@
+// What dyngen writes from derived dynamics: the entries as plain text or
+// LaTeX, and a CONTINUOUS SYSTEM in the shape of the thesis's MQValue
+// (inputs theta1..thetan, thetadot1..thetadotn; outputs M11..Mnn, Q1..Qn) that `syst` loads.
+#pragma once
+
+#include <ostream>
+#include <string>
+
+#include "blocks/arm/symbolic/derive.hpp"
+#include "blocks/arm/symbolic/trig_form.hpp"
+
+namespace clyde::blocks::arm::symbolic {
+
+// "M(1,1) = ..." a line, then "Q(1) = ..." (Lagrange-Euler: also H(i,j) and
+// C(i)); every entry in the compact form of trig_form.hpp.
+void write_entries(const Dynamics& d, Method method, Style style, std::ostream& out);
+
+// The system `name`, its parameters the table's symbols with the values its
+// value lines give; "" or the message naming the symbols without a value.
+std::string write_system(const SymChain& chain, const Dynamics& d, Method method,
+                         const std::string& name, const std::string& source, std::ostream& out);
+
+// The system that integrates q'' itself: STATE theta_i thetadot_i, INPUT
+// tau_i (default 0), M and Q as above, and q'' = M^-1 (tau - Q) by a
+// Cholesky factorisation written out as assignments (L_ij, then the two
+// triangular solves), so no symbolic inverse is formed.
+std::string write_motion_system(const SymChain& chain, const Dynamics& d, Method method,
+                                const std::string& name, const std::string& source,
+                                std::ostream& out);
+
+}  // namespace clyde::blocks::arm::symbolic
