@@ -110,6 +110,13 @@ if(CLYDE_BENCH)
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/bench/jacobian_instructions.sh
                    $<TARGET_FILE:three_link_bench> $<TARGET_FILE:beam_bench> 1.25 1.1 0.5)
   set_tests_properties(bench.jacobian_instructions PROPERTIES LABELS bench SKIP_RETURN_CODE 77)
+  # The parsed three-link arm against the hand-coded one, per right-hand side
+  # and per whole BDF run, in instructions (callgrind); fails above 1.1 (whole
+  # runs; issue 10 asks for 1).
+  add_test(NAME bench.three_link_instructions
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/bench/three_link_instructions.sh
+                   $<TARGET_FILE:three_link_bench> 1.1)
+  set_tests_properties(bench.three_link_instructions PROPERTIES LABELS bench SKIP_RETURN_CODE 77)
   # A 300-point Bode of a linearised model of order 200 against a fresh LU
   # a frequency.
   add_executable(bode_bench bench/bode_bench.cpp)

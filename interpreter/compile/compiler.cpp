@@ -8,8 +8,8 @@
 namespace clyde::interp {
 
 void fuse_sin_cos(std::vector<Instr>& code);
-void fuse_multiply_add(std::vector<Instr>& code, const std::vector<char>& temporary,
-                       const std::vector<Mode>& modes);
+void fuse_pairs(std::vector<Instr>& code, const std::vector<char>& temporary,
+                const std::vector<Mode>& modes);
 
 uint32_t SlotTable::add(double initial, Variability v) {
   initial_.push_back(initial);
@@ -41,7 +41,7 @@ void Compiler::begin_initial() {
 Tape Compiler::finish() {
   Tape t;
   fuse_sin_cos(current_);
-  fuse_multiply_add(current_, temporary_, modes_);
+  fuse_pairs(current_, temporary_, modes_);
   t.code = std::move(current_);
   current_.clear();
   current_values_.clear();
@@ -89,6 +89,9 @@ uint32_t Compiler::emit(Op op, uint32_t a, uint32_t b, uint32_t c) {
       break;
     case Op::Div:
       if (is(b, 1)) return a;
+      // 0/x = 0 on the same terms as x*0 = 0: the cofactors of a matrix with
+      // zero entries (MQValue's MM12 = (M32*M13 - M12*M33)/DETM) vanish.
+      if (is(a, 0)) return slots_.constant(0.0);
       break;
     default: break;
   }
@@ -260,10 +263,36 @@ void fuse_sin_cos(std::vector<Instr>& code) {
   code.resize(k);
 }
 
-// A product used only by the sum or difference after it becomes one
-// instruction: fewer dispatches, the same two roundings.
-void fuse_multiply_add(std::vector<Instr>& code, const std::vector<char>& temporary,
-                       const std::vector<Mode>& modes) {
+namespace {
+
+// An operation whose result is a temporary read only by the next operation
+// that reads it (its consumer) joins that consumer as one instruction of
+// three operands: fewer dispatches and no store and load of the temporary,
+// with the same two roundings in the same order. `second`: the temporary is
+// the consumer's second operand (only where the consumer commutes exactly,
+// as IEEE addition and multiplication do, or where the fused row says so).
+struct Fusion {
+  Op producer, consumer;
+  bool second;
+  Op fused;  // fused(x, y, z) with x, y the producer's operands, z the other
+};
+constexpr Fusion kFusions[] = {
+    {Op::Mul, Op::Add, false, Op::MulAdd},  // x*y + z
+    {Op::Mul, Op::Add, true, Op::MulAdd},   // z + x*y
+    {Op::Mul, Op::Sub, false, Op::MulSub},  // x*y - z
+    {Op::Mul, Op::Sub, true, Op::SubMul},   // z - x*y
+    {Op::Mul, Op::Mul, false, Op::MulMul},  // (x*y)*z
+    {Op::Mul, Op::Mul, true, Op::MulMul},   // z*(x*y)
+    {Op::Mul, Op::Div, false, Op::MulDiv},  // (x*y)/z
+    {Op::Add, Op::Add, false, Op::AddAdd},  // (x+y)+z
+    {Op::Add, Op::Add, true, Op::AddAdd},   // z+(x+y)
+    {Op::Add, Op::Div, false, Op::AddDiv},  // (x+y)/z
+};
+
+}  // namespace
+
+void fuse_pairs(std::vector<Instr>& code, const std::vector<char>& temporary,
+                const std::vector<Mode>& modes) {
   std::vector<int> uses(temporary.size(), 0);
   auto operands = [](const Instr& in, auto&& f) {
     f(in.a);
@@ -280,22 +309,20 @@ void fuse_multiply_add(std::vector<Instr>& code, const std::vector<char>& tempor
   std::vector<char> removed(code.size(), 0);
   for (size_t i = 0; i < code.size(); ++i) {
     Instr& in = code[i];
-    if (in.op == Op::Add || in.op == Op::Sub) {
-      auto product = [&](uint32_t s) -> int {
-        if (s >= temporary.size() || !temporary[s] || uses[s] != 1 || defined_at[s] < 0) return -1;
-        return code[defined_at[s]].op == Op::Mul ? defined_at[s] : -1;
-      };
-      int p = product(in.a);
-      uint32_t other = in.b;
-      Op fused = in.op == Op::Add ? Op::MulAdd : Op::MulSub;
-      if (p < 0) {
-        p = product(in.b);
-        other = in.a;
-        fused = in.op == Op::Add ? Op::MulAdd : Op::SubMul;
-      }
-      if (p >= 0) {
-        in = Instr{fused, in.dst, code[p].a, code[p].b, other};
+    // The instruction defining temporary `s` if only this one reads it.
+    auto single_use = [&](uint32_t s) -> int {
+      if (s >= temporary.size() || !temporary[s] || uses[s] != 1 || defined_at[s] < 0) return -1;
+      return defined_at[s];
+    };
+    if (op_operands(in.op) == 2) {
+      for (const Fusion& f : kFusions) {
+        if (f.consumer != in.op) continue;
+        const int p = single_use(f.second ? in.b : in.a);
+        if (p < 0 || code[p].op != f.producer) continue;
+        const uint32_t other = f.second ? in.a : in.b;
+        in = Instr{f.fused, in.dst, code[p].a, code[p].b, other};
         removed[p] = 1;
+        break;
       }
     }
     if (in.dst < defined_at.size()) defined_at[in.dst] = static_cast<int>(i);
@@ -342,6 +369,41 @@ void Compiler::assign(uint32_t target, const ast::Expr& expr, const Resolve& res
     values[per_run ? last_per_run_key_ : last_current_key_] = target;
     code.back().dst = target;
     return;
+  }
+  // Also when the instruction that computed it into a temporary is not the
+  // last (the sum m*x + 0*y ends at the product, with the unused y after
+  // it), or belongs to an earlier assignment (whose value it was not): that
+  // instruction writes the target and the later ones read it there, unless
+  // the tape reads or writes the target anywhere else. Not in the per-run
+  // tape, whose temporaries the other tapes read.
+  if (!per_run && r < temporary_.size() && temporary_[r]) {
+    size_t j = code.size();
+    while (j > 0 && code[j - 1].dst != r) --j;
+    auto touches = [](const Instr& in, uint32_t slot) {
+      const int n = in.op == Op::Call ? 0 : op_operands(in.op);
+      return in.op == Op::Call || in.dst == slot || (in.op == Op::SinCos && in.c == slot) ||
+             (n >= 1 && in.a == slot) || (n >= 2 && in.b == slot) ||
+             (n >= 3 && !is_locked(in.op) && in.c == slot);
+    };
+    bool target_touched = false;
+    for (const Instr& in : code) target_touched = target_touched || touches(in, target);
+    if (j > 0 && code[j - 1].op != Op::SinCos && !target_touched) {
+      code[j - 1].dst = target;
+      for (size_t k = j; k < code.size(); ++k) {
+        Instr& in = code[k];
+        const int n = op_operands(in.op);
+        if (n >= 1 && in.a == r) in.a = target;
+        if (n >= 2 && in.b == r) in.b = target;
+        if (n >= 3 && in.c == r) in.c = target;
+      }
+      for (Mode& m : modes_) {  // root functions made by this assignment may read it
+        if (m.a == r) m.a = target;
+        if (m.b == r) m.b = target;
+      }
+      for (auto& [key, slot] : values)
+        if (slot == r) slot = target;
+      return;
+    }
   }
   code.push_back({Op::Copy, target, r, 0, 0});
 }

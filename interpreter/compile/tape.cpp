@@ -8,58 +8,76 @@
 namespace clyde::interp {
 namespace {
 
-// Every operation but the special ones is a case expanded from its row in
-// ops/op_table.hpp; the switch has no default, so an operation without a
-// case fails the build (-Wswitch).
 static_assert(op_info(Op::SinCos).kind == OpKind::Special &&
                   op_info(Op::Call).kind == OpKind::Special,
               "execute() runs SinCos and Call by hand");
+
+// Threaded dispatch (GCC's labels as values): each operation jumps straight
+// to the next one's code through a table, instead of back to one switch
+// with its range check. Every operation but the special ones is a label
+// expanded from its row in ops/op_table.hpp; a special one without its
+// label fails the build (a label used but not defined).
+#define CLYDE_TAPE_LABEL(Name, ...) &&op_##Name,
+#define CLYDE_TAPE_NEXT                                   \
+  if (--left == 0) return;                                \
+  ++in;                                                   \
+  goto* labels[static_cast<size_t>(in->op)];
 
 template <bool Update>
 inline void execute(const Tape& tape, double* s, const double* modes_in, double* modes_out,
                     const double* forced) {
   CLYDE_OPS_USING;
-  for (const Instr& in : tape.code) {
-    const double a = s[in.a];
-    // References, so that an operand an operation does not read is not loaded.
+  static const void* const labels[] = {
+      CLYDE_OPS(CLYDE_TAPE_LABEL, CLYDE_TAPE_LABEL, CLYDE_TAPE_LABEL) && op_Count};
+  static_assert(sizeof(labels) / sizeof(labels[0]) == op_count + 1);
+  const Instr* in = tape.code.data();
+  size_t left = tape.code.size();  // a count down: one instruction fewer than comparing with the end
+  if (left == 0) return;
+  goto* labels[static_cast<size_t>(in->op)];
+  // References, so that an operand an operation does not read is not loaded.
 #define CLYDE_TAPE_PLAIN(Name, name, operands, value) \
-  case Op::Name: {                                    \
-    [[maybe_unused]] const double& b = s[in.b];       \
-    [[maybe_unused]] const double& c = s[in.c];       \
-    s[in.dst] = (value);                              \
-    break;                                            \
+  op_##Name : {                                       \
+    [[maybe_unused]] const double a = s[in->a];       \
+    [[maybe_unused]] const double& b = s[in->b];      \
+    [[maybe_unused]] const double& c = s[in->c];      \
+    s[in->dst] = (value);                             \
+    CLYDE_TAPE_NEXT                                   \
   }
 #define CLYDE_TAPE_LOCKED(Name, name, operands, Plain, roots, mode, value) \
-  case Op::Name: {                                                         \
-    [[maybe_unused]] const double& b = s[in.b];                            \
+  op_##Name : {                                                            \
+    [[maybe_unused]] const double a = s[in->a];                            \
+    [[maybe_unused]] const double& b = s[in->b];                           \
     double m;                                                              \
     if constexpr (Update) {                                                \
       m = (mode);                                                          \
-      if (forced && !std::isnan(forced[in.c])) m = forced[in.c];           \
-      modes_out[in.c] = m;                                                 \
+      if (forced && !std::isnan(forced[in->c])) m = forced[in->c];         \
+      modes_out[in->c] = m;                                                \
     } else {                                                               \
-      m = modes_in[in.c];                                                  \
+      m = modes_in[in->c];                                                 \
     }                                                                      \
-    s[in.dst] = (value);                                                   \
-    break;                                                                 \
+    s[in->dst] = (value);                                                  \
+    CLYDE_TAPE_NEXT                                                        \
   }
 #define CLYDE_TAPE_SPECIAL(...)
-    switch (in.op) {
-      CLYDE_OPS(CLYDE_TAPE_PLAIN, CLYDE_TAPE_SPECIAL, CLYDE_TAPE_LOCKED)
-      case Op::SinCos: ::sincos(a, &s[in.dst], &s[in.c]); break;
-      case Op::Call: {
-        const BlockCall& call = (*tape.calls)[in.c];
-        BlockValues values(s, call.slots);
-        call.block->evaluate(call.unit, values);
-        break;
-      }
-      case Op::Count: break;
-    }
+  CLYDE_OPS(CLYDE_TAPE_PLAIN, CLYDE_TAPE_SPECIAL, CLYDE_TAPE_LOCKED)
+op_SinCos:
+  ::sincos(s[in->a], &s[in->dst], &s[in->c]);
+  CLYDE_TAPE_NEXT
+op_Call: {
+  const BlockCall& call = (*tape.calls)[in->c];
+  BlockValues values(s, call.slots);
+  call.block->evaluate(call.unit, values);
+  CLYDE_TAPE_NEXT
+}
+op_Count:
+  CLYDE_TAPE_NEXT
 #undef CLYDE_TAPE_PLAIN
 #undef CLYDE_TAPE_LOCKED
 #undef CLYDE_TAPE_SPECIAL
-  }
 }
+
+#undef CLYDE_TAPE_LABEL
+#undef CLYDE_TAPE_NEXT
 
 }  // namespace
 

@@ -72,6 +72,10 @@
   PLAIN(MulAdd, "muladd", 3, a * b + c)                                     \
   PLAIN(MulSub, "mulsub", 3, a * b - c)                                     \
   PLAIN(SubMul, "submul", 3, c - a * b)                                     \
+  PLAIN(MulMul, "mulmul", 3, a * b * c)                                     \
+  PLAIN(MulDiv, "muldiv", 3, a * b / c)                                     \
+  PLAIN(AddAdd, "addadd", 3, a + b + c)                                     \
+  PLAIN(AddDiv, "adddiv", 3, (a + b) / c)                                   \
   /* locked: the mode index is in the instruction's c */                    \
   LOCKED(LtM, "lt.m", 2, Lt, 1, truth(a < b), m)                            \
   LOCKED(LeM, "le.m", 2, Le, 1, truth(a <= b), m)                           \

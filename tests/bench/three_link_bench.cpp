@@ -204,9 +204,30 @@ class RatioReporter : public benchmark::ConsoleReporter {
 
 // `three_link_bench --count CASE RUNS`: RUNS simulations of one BDF case
 // (bdf-ad, bdf-dq, bdf-hand; bdf-ad-whole: bdf-ad with the whole LU, not
-// the Schur complement, and CVODE's 51 steps between Jacobians) and nothing else, for counting instructions
-// under callgrind (deterministic, unlike time on a shared machine).
+// the Schur complement, and CVODE's 51 steps between Jacobians), or RUNS
+// right-hand sides (rhs: parsed, rhs-hand: hand-coded), and nothing else,
+// for counting instructions under callgrind (deterministic, unlike time on
+// a shared machine).
 int count(const std::string& which, int runs) {
+  if (which == "rhs" || which == "rhs-hand") {
+    // RUNS right-hand sides at kState, parsed or hand-coded.
+    interp::ModelOde parsed(*arm().session.model(), arm().state);
+    const test::ThreeLinkParams p = test::thesis_figures();
+    const double torque[3] = {0, 0, 0};
+    double ydot[6];
+    parsed.rhs(0.0, kState, ydot);  // the first call out of the count
+    CALLGRIND_TOGGLE_COLLECT;
+    for (int r = 0; r < runs; ++r) {
+      benchmark::DoNotOptimize(kState);
+      if (which == "rhs")
+        parsed.rhs(0.0, kState, ydot);
+      else
+        test::hand_coded_rhs(p, torque, kState, ydot);
+      benchmark::DoNotOptimize(ydot);
+    }
+    CALLGRIND_TOGGLE_COLLECT;
+    return 0;
+  }
   interp::SolverSettings s;
   s.method = interp::Method::Bdf;
   s.rtol = s.atol = 1e-10;
@@ -233,6 +254,11 @@ int count(const std::string& which, int runs) {
 
 int main(int argc, char** argv) {
   if (argc == 4 && std::string(argv[1]) == "--count") return count(argv[2], std::atoi(argv[3]));
+  if (argc == 2 && std::string(argv[1]) == "--list") {  // the right-hand side's tape
+    const interp::Tape& rhs = arm().session.model()->rhs();
+    std::cout << interp::disassemble(rhs) << rhs.size() << " instructions\n";
+    return 0;
+  }
   benchmark::Initialize(&argc, argv);
   RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);

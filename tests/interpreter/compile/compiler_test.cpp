@@ -14,6 +14,12 @@ class Compile : public SessionTest {
     EXPECT_TRUE(run("syst sys")) << err();
     return *session().model();
   }
+  // A stored variable's value at the first row of the last results.
+  double first_value(const std::string& name) {
+    const int c = results().column_of(name);
+    EXPECT_GE(c, 0) << name;
+    return c < 0 ? NAN : results().at(0, static_cast<size_t>(c));
+  }
   static int count(const interp::Tape& t, interp::Op op) {
     int n = 0;
     for (const auto& in : t.code) n += in.op == op;
@@ -109,6 +115,68 @@ END
 )");
   EXPECT_EQ(m.rhs().size(), 1u) << disassemble(m.rhs());
   EXPECT_EQ(count(m.rhs(), interp::Op::Div), 1);
+}
+
+TEST_F(Compile, ZeroOverAValueFoldsAway) {
+  // The cofactors of a matrix with zero entries: 0/DETM is 0, as 0*x is.
+  const interp::Model& m = load(R"(CONTINUOUS SYSTEM s
+STATE x
+DER dx
+m12 = 0
+mm12 = m12/x
+dx = x + mm12*x
+END
+)");
+  EXPECT_EQ(m.rhs().size(), 1u) << disassemble(m.rhs());  // dx = copy x
+  EXPECT_EQ(count(m.rhs(), interp::Op::Div), 0);
+}
+
+TEST_F(Compile, AnOperationReadOnceJoinsItsReader) {
+  // x*y*z is one instruction, with the rounding of (x*y)*z; so are z*y/x
+  // and (x + y) + z, and the sum's quotient stays apart (a fused result is
+  // not fused again).
+  const interp::Model& m = load(R"(CONTINUOUS SYSTEM s
+STATE x y z
+DER dx dy dz
+dx = x*y*z
+dy = (x + y + z)/(x - 2)
+dz = z*y/x
+x: 0.3
+y: -1.7
+z: 2.9
+END
+)");
+  EXPECT_EQ(count(m.rhs(), interp::Op::MulMul), 1) << disassemble(m.rhs());
+  EXPECT_EQ(count(m.rhs(), interp::Op::AddAdd), 1) << disassemble(m.rhs());
+  EXPECT_EQ(count(m.rhs(), interp::Op::MulDiv), 1) << disassemble(m.rhs());
+  EXPECT_EQ(m.rhs().size(), 5u) << disassemble(m.rhs());
+  // Bit for bit the unfused evaluation, which the DER values show at t = 0.
+  ASSERT_TRUE(run("store dx dy dz\nsimu 0 0.1")) << err();
+  const double x = 0.3, y = -1.7, z = 2.9;
+  EXPECT_EQ(first_value("dx"), x * y * z);
+  EXPECT_EQ(first_value("dy"), (x + y + z) / (x - 2));
+  EXPECT_EQ(first_value("dz"), z * y / x);
+}
+
+TEST_F(Compile, AValueComputedBeforeDeadWorkIsWrittenStraightToItsTarget) {
+  // x*y + m12*(x - y) with m12 = 0 ends at the product, with x - y after
+  // it: the product writes dx itself, and the difference, computed for dx
+  // but dy's value, writes dy: no copy.
+  const interp::Model& m = load(R"(CONTINUOUS SYSTEM s
+STATE x y
+DER dx dy
+m12 = 0
+dx = x*y + m12*(x - y)
+dy = x - y
+x: 0.5
+y: 2
+END
+)");
+  EXPECT_EQ(count(m.rhs(), interp::Op::Copy), 0) << disassemble(m.rhs());
+  EXPECT_EQ(m.rhs().size(), 2u) << disassemble(m.rhs());
+  ASSERT_TRUE(run("store dx dy\nsimu 0 0.1")) << err();
+  EXPECT_EQ(first_value("dx"), 1.0);
+  EXPECT_EQ(first_value("dy"), -1.5);
 }
 
 TEST_F(Compile, ChangingAParameterRecompilesNothing) {
