@@ -43,6 +43,7 @@ Tape Compiler::finish() {
   fuse_sin_cos(current_);
   fuse_pairs(current_, temporary_, modes_);
   t.code = std::move(current_);
+  t.seal();
   current_.clear();
   current_values_.clear();
   return t;
@@ -51,6 +52,7 @@ Tape Compiler::finish() {
 Tape Compiler::take_per_run() {
   Tape t;
   t.code = per_run_;
+  t.seal();
   return t;
 }
 

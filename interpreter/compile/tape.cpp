@@ -18,21 +18,24 @@ static_assert(op_info(Op::SinCos).kind == OpKind::Special &&
 // expanded from its row in ops/op_table.hpp; a special one without its
 // label fails the build (a label used but not defined).
 #define CLYDE_TAPE_LABEL(Name, ...) &&op_##Name,
+// Sealed (Tape::seal), the end mark stops the run; otherwise a count down
+// (one instruction fewer than comparing with the end).
 #define CLYDE_TAPE_NEXT                                   \
-  if (--left == 0) return;                                \
+  if constexpr (!Sealed)                                  \
+    if (--left == 0) return;                              \
   ++in;                                                   \
   goto* labels[static_cast<size_t>(in->op)];
 
-template <bool Update>
+template <bool Update, bool Sealed>
 inline void execute(const Tape& tape, double* s, const double* modes_in, double* modes_out,
                     const double* forced) {
   CLYDE_OPS_USING;
   static const void* const labels[] = {
       CLYDE_OPS(CLYDE_TAPE_LABEL, CLYDE_TAPE_LABEL, CLYDE_TAPE_LABEL) && op_Count};
   static_assert(sizeof(labels) / sizeof(labels[0]) == op_count + 1);
-  const Instr* in = tape.code.data();
-  size_t left = tape.code.size();  // a count down: one instruction fewer than comparing with the end
-  if (left == 0) return;
+  const Instr* in = Sealed ? tape.sealed() : tape.code.data();
+  [[maybe_unused]] size_t left = tape.code.size();
+  if (!Sealed && left == 0) return;
   goto* labels[static_cast<size_t>(in->op)];
   // References, so that an operand an operation does not read is not loaded.
 #define CLYDE_TAPE_PLAIN(Name, name, operands, value) \
@@ -69,7 +72,8 @@ op_Call: {
   call.block->evaluate(call.unit, values);
   CLYDE_TAPE_NEXT
 }
-op_Count:
+op_Count:  // the end mark of a sealed tape; elsewhere nothing
+  if constexpr (Sealed) return;
   CLYDE_TAPE_NEXT
 #undef CLYDE_TAPE_PLAIN
 #undef CLYDE_TAPE_LOCKED
@@ -81,12 +85,23 @@ op_Count:
 
 }  // namespace
 
+void Tape::seal() {
+  sealed_.assign(code.begin(), code.end());
+  sealed_.push_back({Op::Count, 0, 0, 0, 0});
+}
+
 void run(const Tape& tape, double* slots, const double* modes) {
-  execute<false>(tape, slots, modes, nullptr, nullptr);
+  if (tape.sealed())
+    execute<false, true>(tape, slots, modes, nullptr, nullptr);
+  else
+    execute<false, false>(tape, slots, modes, nullptr, nullptr);
 }
 
 void run_updating(const Tape& tape, double* slots, double* modes, const double* forced) {
-  execute<true>(tape, slots, modes, modes, forced);
+  if (tape.sealed())
+    execute<true, true>(tape, slots, modes, modes, forced);
+  else
+    execute<true, false>(tape, slots, modes, modes, forced);
 }
 
 void mode_roots(const std::vector<Mode>& modes, const double* s, const double* mv, double* g) {

@@ -48,6 +48,19 @@ struct Tape {
   const std::vector<BlockCall>* calls = nullptr;  // owned by the model
   size_t size() const { return code.size(); }
   bool empty() const { return code.empty(); }
+  // Copies the code with an end mark (Op::Count) after it, which run() then
+  // executes without testing for the end at every instruction. The compiler
+  // seals what it finishes; code changed afterwards must be sealed again
+  // (a tape never sealed, or whose code has grown or shrunk since, runs its
+  // code as it is, counting).
+  void seal();
+  // The sealed copy if it is one of the present code, else nullptr.
+  const Instr* sealed() const {
+    return sealed_.size() == code.size() + 1 ? sealed_.data() : nullptr;
+  }
+
+ private:
+  std::vector<Instr> sealed_;
 };
 
 // Evaluates with every mode locked at its current value.

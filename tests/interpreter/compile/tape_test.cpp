@@ -80,6 +80,24 @@ TEST(OpTable, SinCosWritesBoth) {
   EXPECT_EQ(s[2], std::cos(0.7));
 }
 
+TEST(OpTable, ASealedTapeRunsItsCodeAndStopsAtItsEnd) {
+  Tape t;
+  t.code = {{Op::Add, 2, 0, 1, 0}, {Op::Mul, 3, 2, 2, 0}};
+  double s[4] = {1.5, 2.0, 0, 0};
+  t.seal();
+  ASSERT_NE(t.sealed(), nullptr);
+  run(t, s, nullptr);
+  EXPECT_EQ(s[3], 12.25);
+  t.code.push_back({Op::Neg, 3, 3, 0, 0});  // grown since: runs its code
+  EXPECT_EQ(t.sealed(), nullptr);
+  run(t, s, nullptr);
+  EXPECT_EQ(s[3], -12.25);
+  Tape empty;
+  empty.seal();
+  run(empty, s, nullptr);  // the end mark alone
+  EXPECT_EQ(s[3], -12.25);
+}
+
 TEST(OpTable, DisassemblyShowsTheOperandsEachOperationReads) {
   Tape t;
   t.code = {{Op::Neg, 4, 1, 0, 0},
