@@ -91,7 +91,9 @@ if(CLYDE_BENCH)
   set_tests_properties(bench.beam PROPERTIES LABELS bench)
   # The arm's right-hand side against the parsed closed form (n = 3) and
   # with mq against without (n = 128): times here, instructions per call
-  # (callgrind) in bench.rhs_instructions, which fails above 1.3 and 1.05.
+  # (callgrind) in bench.rhs_instructions, which fails above 2.0 (the listings
+  # got 1.47 times faster with the tape's threaded dispatch; the block did
+  # not change) and 1.05.
   add_executable(arm_rhs_bench bench/arm_rhs_bench.cpp blocks/support/random_chain.cpp)
   target_link_libraries(arm_rhs_bench PRIVATE clyde_session clyde_blocks clyde_test_tree
                         benchmark::benchmark)
@@ -100,7 +102,7 @@ if(CLYDE_BENCH)
   set_tests_properties(bench.arm_rhs PROPERTIES LABELS bench)
   add_test(NAME bench.rhs_instructions
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/bench/rhs_instructions.sh
-                   $<TARGET_FILE:arm_rhs_bench> 1.3 1.05)
+                   $<TARGET_FILE:arm_rhs_bench> 2.0 1.05)
   set_tests_properties(bench.rhs_instructions PROPERTIES LABELS bench SKIP_RETURN_CODE 77)
   # ident's least squares on 2048 and 8192 samples against the QR alone.
   add_executable(ident_bench bench/ident_bench.cpp)
