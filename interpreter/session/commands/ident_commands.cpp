@@ -171,7 +171,23 @@ void CommandRunner::ident() {
                            ") is no time series; identify from a simulation");
   auto signal = [&](size_t i) {
     const std::string name = word(i);
-    const int c = r->column_of(name);
+    int c = r->column_of(name);
+    // A variable of the model under another of its names (u[c] stored as
+    // u, or as u[m], the input connected to it): the column of the same
+    // slot, if the run is of this model (its columns' names say so).
+    if (c == -1 && s_.model()) try {
+        const Model& m = *s_.model();
+        const int v = variable(i);
+        for (size_t k = 0; k < r->variables.size() && c == -1; ++k) {
+          const int stored = r->variables[k];
+          if (stored >= 0 && static_cast<size_t>(stored) < m.variables().size() &&
+              m.display_name(stored) == r->names[k] &&
+              m.variables()[static_cast<size_t>(stored)].slot == m.variables()[static_cast<size_t>(v)].slot)
+            c = static_cast<int>(k);
+        }
+      } catch (const UserError&) {
+        // Not a variable either: the message below names the columns.
+      }
     if (c == Results::kTimeColumn) fail_arg(i, "'" + name + "' is the time, not a signal");
     if (c < 0)
       fail_arg(i, "run " + std::to_string(r->number) + " has no column '" + name + "'" +
