@@ -46,14 +46,15 @@ clyde_room(clyde_blocks_control blocks/control
 
 # clyde_blocks_dyngen: symbolic arm dynamics with GiNaC (issue 12): symbolic
 # arm tables, Newton-Euler and Lagrange-Euler derivations, the multiple-angle
-# form and the writers. GiNaC is included here and nowhere else; few
+# form and the writers; it shares the arm room's table grammar
+# (blocks/arm/table_expression.hpp). GiNaC is included here and nowhere else; few
 # translation units, since its headers are heavy.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
 clyde_room(clyde_blocks_dyngen blocks/arm/symbolic
   SOURCES arm/symbolic/symbolic_table.cpp arm/symbolic/derive.cpp arm/symbolic/trig_form.cpp
           arm/symbolic/emit.cpp arm/symbolic/dyngen_tool.cpp
-  PUBLIC PkgConfig::GINAC clyde_system)
+  PUBLIC PkgConfig::GINAC clyde_blocks_arm clyde_system)
 
 # clyde_blocks: the native blocks (arm, mq3, springbeam, import, tf, ss, the
 # beams, dcmotor, the sources, the controllers) and their registration; they

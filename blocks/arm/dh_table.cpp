@@ -1,6 +1,9 @@
 // Reading and writing arm tables (format in dh_table.hpp): a line splitter,
-// a constant-expression evaluator, and the mapping of columns to Link fields.
+// the leaves of the constant expressions (grammar in table_expression.hpp),
+// and the mapping of columns to Link fields.
 #include "blocks/arm/dh_table.hpp"
+
+#include "blocks/arm/table_expression.hpp"
 
 #include "interpreter/text/number_format.hpp"
 
@@ -27,139 +30,36 @@ struct Token {
 
 // --- expressions ---------------------------------------------------------------
 
-// Recursive descent, one function per precedence level:
-//   sum     = product {('+' | '-') product}
-//   product = unary {('*' | '/') unary}
-//   unary   = ('-' | '+') unary | power
-//   power   = primary ['^' unary]
-//   primary = number | "pi" | '(' sum ')'
-class Evaluator {
- public:
-  Evaluator(std::string_view text) : s_(text) {}
+// The leaves of a numeric column (grammar in table_expression.hpp): decimal
+// numbers and pi.
+struct NumericLeaves {
+  using Parser = table::Expression<double, NumericLeaves>;
+  static constexpr const char* kExpected = "a number";
+  static constexpr bool kSpacingHint = true;
 
-  // The value, or nullopt with error() and error_offset() set.
-  std::optional<double> run(std::string_view name) {
-    name_ = name;
-    const double x = sum();
-    if (failed_) return std::nullopt;
-    if (pos_ < s_.size()) {
-      fail("expected an operator (+ - * / ^) or the end of the value for '" + std::string(name_) +
-           "', found '" + std::string(s_.substr(pos_)) + "'");
-      return std::nullopt;
-    }
-    return x;
-  }
-  const std::string& error() const { return error_; }
-  std::size_t error_offset() const { return error_offset_; }
-
- private:
-  bool at(char ch) const { return pos_ < s_.size() && s_[pos_] == ch; }
-
-  void fail(std::string message) {
-    if (failed_) return;
-    failed_ = true;
-    error_ = std::move(message);
-    error_offset_ = pos_;
-  }
-
-  double sum() {
-    double x = product();
-    while (!failed_ && (at('+') || at('-'))) {
-      const char op = s_[pos_++];
-      const double y = product();
-      x = op == '+' ? x + y : x - y;
-    }
-    return x;
-  }
-
-  double product() {
-    double x = unary();
-    while (!failed_ && (at('*') || at('/'))) {
-      const char op = s_[pos_++];
-      const double y = unary();
-      x = op == '*' ? x * y : x / y;
-    }
-    return x;
-  }
-
-  double unary() {
-    if (at('-')) {
-      ++pos_;
-      return -unary();
-    }
-    if (at('+')) {
-      ++pos_;
-      return unary();
-    }
-    return power();
-  }
-
-  double power() {
-    const double x = primary();
-    if (!failed_ && at('^')) {
-      ++pos_;
-      return std::pow(x, unary());
-    }
-    return x;
-  }
-
-  double primary() {
-    if (failed_) return 0;
-    if (pos_ >= s_.size()) {
-      fail("expected a number for '" + std::string(name_) + "', found the end of '" +
-           std::string(s_) + "'" + spacing_hint());
-      return 0;
-    }
-    const char ch = s_[pos_];
-    if (ch == '(') {
-      const std::size_t open = pos_++;
-      const double x = sum();
-      if (failed_) return 0;
-      if (!at(')')) {
-        fail("expected ')' to close the '(' at offset " + std::to_string(open + 1) + " of '" +
-             std::string(s_) + "', found " +
-             (pos_ < s_.size() ? "'" + std::string(s_.substr(pos_)) + "'" : "its end"));
-        return 0;
-      }
-      ++pos_;
-      return x;
-    }
-    if (s_.substr(pos_, 2) == "pi" &&
-        (pos_ + 2 == s_.size() || !std::isalnum(static_cast<unsigned char>(s_[pos_ + 2])))) {
-      pos_ += 2;
+  std::optional<double> leaf(Parser& p) {
+    const std::string_view s = p.text();
+    if (s.substr(p.pos, 2) == "pi" &&
+        (p.pos + 2 == s.size() || !std::isalnum(static_cast<unsigned char>(s[p.pos + 2])))) {
+      p.pos += 2;
       return std::numbers::pi;
     }
+    const char ch = s[p.pos];
     if (std::isdigit(static_cast<unsigned char>(ch)) || ch == '.') {
       double x = 0;
-      const auto [end, ec] = std::from_chars(s_.data() + pos_, s_.data() + s_.size(), x);
+      const auto [end, ec] = std::from_chars(s.data() + p.pos, s.data() + s.size(), x);
       if (ec == std::errc()) {
-        pos_ = static_cast<std::size_t>(end - s_.data());
+        p.pos = static_cast<std::size_t>(end - s.data());
         return x;
       }
-      if (ec == std::errc::result_out_of_range) {
-        fail("the number '" + std::string(s_.substr(pos_)) + "' for '" + std::string(name_) +
-             "' is out of range");
-        return 0;
-      }
+      if (ec == std::errc::result_out_of_range)
+        p.fail("the number '" + p.rest() + "'" + p.subject() + " is out of range");
     }
-    fail("expected a number for '" + std::string(name_) + "', found '" +
-         std::string(s_.substr(pos_)) + "'" + spacing_hint());
-    return 0;
+    return std::nullopt;
   }
-
-  // A column that is a lone operator is an expression written with spaces.
-  std::string spacing_hint() const {
-    if (s_.size() == 1 && std::strchr("+-*/^()", s_[0]))
-      return " (write an expression without spaces, as -0.5*0.3)";
-    return "";
-  }
-
-  std::string_view s_;
-  std::string_view name_;
-  std::size_t pos_ = 0;
-  bool failed_ = false;
-  std::string error_;
-  std::size_t error_offset_ = 0;
+  double power(double x, double y) { return std::pow(x, y); }
+  // 1/0 is inf, which the reader reports as not finite.
+  const char* division_error(double) { return nullptr; }
 };
 
 // --- the reader ------------------------------------------------------------------
@@ -210,8 +110,9 @@ class Reader {
   // The value of the expression `text`, which starts at column col, as field
   // `name`.
   std::optional<double> value(std::string_view text, int col, std::string_view name) {
-    Evaluator e(text);
-    const std::optional<double> x = e.run(name);
+    NumericLeaves leaves;
+    NumericLeaves::Parser e(text, leaves, " for '" + std::string(name) + "'");
+    const std::optional<double> x = e.run();
     if (!x) {
       error(line_, col + static_cast<int>(e.error_offset()), e.error());
       return std::nullopt;

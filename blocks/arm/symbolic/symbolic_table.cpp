@@ -2,6 +2,8 @@
 // (dh_table.hpp) with every column an exact expression over names.
 #include "blocks/arm/symbolic/symbolic_table.hpp"
 
+#include "blocks/arm/table_expression.hpp"
+
 #include <cctype>
 #include <cerrno>
 #include <cstring>
@@ -57,173 +59,114 @@ bool reserved(const std::string& name) {
   return false;
 }
 
-// The same grammar as the numeric table's (dh_table.cpp), over exact
-// expressions, plus names and the calls sin, cos and sqrt:
-//   sum = product {('+'|'-') product}; product = unary {('*'|'/') unary}
-//   unary = ('-'|'+') unary | power;  power = primary ['^' unary]
-//   primary = number | name | name '(' sum ')' | '(' sum ')'
-class Parser {
- public:
-  Parser(std::string_view s, std::map<std::string, GiNaC::symbol>& symbols,
-         std::vector<GiNaC::symbol>& order)
-      : s_(s), symbols_(symbols), order_(order) {}
+// The leaves of a symbolic column (grammar in table_expression.hpp): exact
+// decimal numbers, pi, names (symbols, created in `symbols` when new and
+// listed in `order`) and the calls sin, cos and sqrt.
+struct SymbolicLeaves {
+  using Parser = table::Expression<ex, SymbolicLeaves>;
+  static constexpr const char* kExpected = "a number or a name";
+  static constexpr bool kSpacingHint = false;
 
-  std::optional<ex> run(std::string& error, std::size_t& offset) {
-    ex x = sum();
-    if (!failed_ && pos_ < s_.size())
-      fail("expected an operator (+ - * / ^) or the end of the value, found '" +
-           std::string(s_.substr(pos_)) + "'");
-    if (failed_) {
-      error = error_;
-      offset = error_pos_;
-      return std::nullopt;
-    }
-    return x;
-  }
+  std::map<std::string, GiNaC::symbol>& symbols;
+  std::vector<GiNaC::symbol>& order;
 
- private:
-  bool at(char c) const { return pos_ < s_.size() && s_[pos_] == c; }
-  void fail(std::string m) {
-    if (failed_) return;
-    failed_ = true;
-    error_ = std::move(m);
-    error_pos_ = pos_;
-  }
-  ex sum() {
-    ex x = product();
-    while (!failed_ && (at('+') || at('-'))) {
-      const char op = s_[pos_++];
-      const ex y = product();
-      x = op == '+' ? x + y : x - y;
-    }
-    return x;
-  }
-  ex product() {
-    ex x = unary();
-    while (!failed_ && (at('*') || at('/'))) {
-      const char op = s_[pos_++];
-      const std::size_t where = pos_;
-      const ex y = unary();
-      if (op == '/' && !failed_ && y.is_zero()) {
-        pos_ = where;
-        fail("division by zero");
-      }
-      x = op == '*' ? x * y : (failed_ ? x : x / y);
-    }
-    return x;
-  }
-  ex unary() {
-    if (at('-')) return ++pos_, -unary();
-    if (at('+')) return ++pos_, unary();
-    return power();
-  }
-  ex power() {
-    const ex x = primary();
-    if (!failed_ && at('^')) {
-      ++pos_;
-      return GiNaC::pow(x, unary());
-    }
-    return x;
-  }
+  ex power(const ex& x, const ex& y) { return GiNaC::pow(x, y); }
+  const char* division_error(const ex& y) { return y.is_zero() ? "division by zero" : nullptr; }
+
   // A decimal number as an exact rational: 0.3 is 3/10, 2e-3 is 1/500.
-  ex number() {
+  static ex number(Parser& p) {
+    const std::string_view s = p.text();
+    const auto digit = [&] { return p.pos < s.size() && std::isdigit(static_cast<unsigned char>(s[p.pos])); };
     GiNaC::numeric mant = 0, scale = 1;
     bool digits = false;
-    while (pos_ < s_.size() && std::isdigit(static_cast<unsigned char>(s_[pos_]))) {
-      mant = mant * 10 + (s_[pos_++] - '0');
+    while (digit()) {
+      mant = mant * 10 + (s[p.pos++] - '0');
       digits = true;
     }
-    if (at('.')) {
-      ++pos_;
-      while (pos_ < s_.size() && std::isdigit(static_cast<unsigned char>(s_[pos_]))) {
-        mant = mant * 10 + (s_[pos_++] - '0');
+    if (p.at('.')) {
+      ++p.pos;
+      while (digit()) {
+        mant = mant * 10 + (s[p.pos++] - '0');
         scale = scale * 10;
         digits = true;
       }
     }
     if (!digits) {
-      fail("expected a number, found '" + std::string(s_.substr(pos_)) + "'");
+      p.fail("expected a number, found '" + p.rest() + "'");
       return 0;
     }
-    if (at('e') || at('E')) {
-      const std::size_t save = pos_++;
+    if (p.at('e') || p.at('E')) {
+      const std::size_t save = p.pos++;
       int sign = 1;
-      if (at('-') || at('+')) sign = s_[pos_++] == '-' ? -1 : 1;
+      if (p.at('-') || p.at('+')) sign = s[p.pos++] == '-' ? -1 : 1;
       int e = 0;
       bool any = false;
-      while (pos_ < s_.size() && std::isdigit(static_cast<unsigned char>(s_[pos_])) && e < 400) {
-        e = e * 10 + (s_[pos_++] - '0');
+      while (digit() && e < 400) {
+        e = e * 10 + (s[p.pos++] - '0');
         any = true;
       }
       if (!any) {
-        pos_ = save;
-        fail("expected the exponent's digits");
+        p.pos = save;
+        p.fail("expected the exponent's digits");
         return 0;
       }
-      const GiNaC::numeric p = GiNaC::numeric(10).power(e);
-      return sign > 0 ? ex(mant * p / scale) : ex(mant / (scale * p));
+      const GiNaC::numeric power = GiNaC::numeric(10).power(e);
+      return sign > 0 ? ex(mant * power / scale) : ex(mant / (scale * power));
     }
     return mant / scale;
   }
-  ex primary() {
-    if (failed_) return 0;
-    if (pos_ >= s_.size()) {
-      fail("expected a number or a name, found the end of '" + std::string(s_) + "'");
-      return 0;
-    }
-    const char c = s_[pos_];
-    if (c == '(') {
-      ++pos_;
-      const ex x = sum();
-      if (!failed_ && !at(')')) fail("expected ')'");
-      if (!failed_) ++pos_;
-      return x;
-    }
-    if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') return number();
-    if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
-      const std::size_t b = pos_;
-      while (pos_ < s_.size() &&
-             (std::isalnum(static_cast<unsigned char>(s_[pos_])) || s_[pos_] == '_'))
-        ++pos_;
-      const std::string name(s_.substr(b, pos_ - b));
-      if (at('(')) {
-        if (name != "sin" && name != "cos" && name != "sqrt") {
-          pos_ = b;
-          fail("unknown function '" + name + "'; a table knows sin, cos and sqrt");
-          return 0;
-        }
-        ++pos_;
-        const ex x = sum();
-        if (!failed_ && !at(')')) fail("expected ')' to close " + name + "(");
-        if (failed_) return 0;
-        ++pos_;
-        return name == "sin" ? GiNaC::sin(x) : name == "cos" ? GiNaC::cos(x) : GiNaC::sqrt(x);
-      }
-      if (name == "pi") return GiNaC::Pi;
-      if (reserved(name)) {
-        pos_ = b;
-        fail("'" + name + "' is a joint variable or the time; name the parameter otherwise");
-        return 0;
-      }
-      auto it = symbols_.find(name);
-      if (it == symbols_.end()) {
-        it = symbols_.emplace(name, GiNaC::symbol(name)).first;
-        order_.push_back(it->second);
-      }
-      return it->second;
-    }
-    fail("expected a number or a name, found '" + std::string(s_.substr(pos_)) + "'");
-    return 0;
-  }
 
-  std::string_view s_;
-  std::map<std::string, GiNaC::symbol>& symbols_;
-  std::vector<GiNaC::symbol>& order_;
-  std::size_t pos_ = 0;
-  bool failed_ = false;
-  std::string error_;
-  std::size_t error_pos_ = 0;
+  std::optional<ex> leaf(Parser& p) {
+    const std::string_view s = p.text();
+    const char c = s[p.pos];
+    if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') return number(p);
+    if (!std::isalpha(static_cast<unsigned char>(c)) && c != '_') return std::nullopt;
+    const std::size_t b = p.pos;
+    while (p.pos < s.size() &&
+           (std::isalnum(static_cast<unsigned char>(s[p.pos])) || s[p.pos] == '_'))
+      ++p.pos;
+    const std::string name(s.substr(b, p.pos - b));
+    if (p.at('(')) {
+      if (name != "sin" && name != "cos" && name != "sqrt") {
+        p.pos = b;
+        p.fail("unknown function '" + name + "'; a table knows sin, cos and sqrt");
+        return ex(0);
+      }
+      ++p.pos;
+      const ex x = p.sum();
+      if (!p.failed() && !p.at(')')) p.fail("expected ')' to close " + name + "(");
+      if (p.failed()) return ex(0);
+      ++p.pos;
+      return name == "sin" ? GiNaC::sin(x) : name == "cos" ? GiNaC::cos(x) : GiNaC::sqrt(x);
+    }
+    if (name == "pi") return ex(GiNaC::Pi);
+    if (reserved(name)) {
+      p.pos = b;
+      p.fail("'" + name + "' is a joint variable or the time; name the parameter otherwise");
+      return ex(0);
+    }
+    auto it = symbols.find(name);
+    if (it == symbols.end()) {
+      it = symbols.emplace(name, GiNaC::symbol(name)).first;
+      order.push_back(it->second);
+    }
+    return ex(it->second);
+  }
 };
+
+// One column's expression, or nullopt with the message and its offset.
+std::optional<ex> parse(std::string_view text, std::map<std::string, GiNaC::symbol>& symbols,
+                        std::vector<GiNaC::symbol>& order, std::string& error,
+                        std::size_t& offset) {
+  SymbolicLeaves leaves{symbols, order};
+  SymbolicLeaves::Parser p(text, leaves);
+  std::optional<ex> x = p.run();
+  if (!x) {
+    error = p.error();
+    offset = p.error_offset();
+  }
+  return x;
+}
 
 class Reader {
  public:
@@ -263,8 +206,7 @@ class Reader {
     std::string err;
     std::size_t off = 0;
     const std::size_t before = order_.size();
-    Parser p(t.text, symbols_, order_);
-    const auto x = p.run(err, off);
+    const auto x = parse(t.text, symbols_, order_, err, off);
     if (!x) {
       error(t.col + static_cast<int>(off), err + " (in '" + std::string(name) + "')");
       return std::nullopt;
@@ -367,8 +309,7 @@ class Reader {
     std::vector<GiNaC::symbol> none_order;
     std::string err;
     std::size_t off = 0;
-    Parser p(t[2].text, none, none_order);
-    const auto x = p.run(err, off);
+    const auto x = parse(t[2].text, none, none_order, err, off);
     if (!x) {
       error(t[2].col + static_cast<int>(off), err);
       return;
@@ -455,8 +396,7 @@ GiNaC::ex parse_expression(std::string_view text, std::map<std::string, GiNaC::s
   std::vector<GiNaC::symbol> order;
   std::string err;
   std::size_t off = 0;
-  Parser p(text, symbols, order);
-  const auto x = p.run(err, off);
+  const auto x = parse(text, symbols, order, err, off);
   if (!x) throw std::invalid_argument(std::to_string(off + 1) + ": " + err);
   return *x;
 }
