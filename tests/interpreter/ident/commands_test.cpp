@@ -3,6 +3,9 @@
 // were exported from gave, the choice of run, and failures that change
 // nothing.
 #include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
 
 #include "blocks/registry.hpp"
 #include "interpreter/ident/identification.hpp"
@@ -11,27 +14,15 @@
 namespace clyde::test {
 namespace {
 
-// tests/e2e/cases/motordata.t: thesis eq. 6-1 with theta = [0.8 3 0.5 26 10].
-constexpr const char* kMotorData = R"(CONTINUOUS SYSTEM motordata  " thesis eq. 6-1 driven so that y follows two tones
-" a0 y'' + a1 y' + a2 y = u - f1 sign(w + |w|) - f2 sign(w - |w|), the
-" angle y and speed w in closed form (no sticking: w crosses 0 with an
-" acceleration), u computed from them. For ident's tests and examples.
-TIME t
-OUTPUT u y w
-y = 2*(1 - cos(w1*t)) + 0.6*(1 - cos(w2*t))
-w = 2*w1*sin(w1*t) + 0.6*w2*sin(w2*t)
-acc = 2*w1*w1*cos(w1*t) + 0.6*w2*w2*cos(w2*t)
-fric = IF w > 0 THEN f1 ELSE IF w < 0 THEN -f2 ELSE 0
-u = a0*acc + a1*w + a2*y + fric
-w1: 3.14159265358979    " 0.5 Hz
-w2: 10.6814150222053    " 1.7 Hz
-a0: 0.8
-a1: 3
-a2: 0.5
-f1: 26
-f2: 10
-END
-)";
+// The e2e case's system (thesis eq. 6-1 with theta = [0.8 3 0.5 26 10]),
+// read from its file so that the two tests drive one system.
+std::string motor_data() {
+  std::ifstream in(CLYDE_SOURCE_DIR "/tests/e2e/cases/motordata.t", std::ios::binary);
+  EXPECT_TRUE(in) << "cannot open tests/e2e/cases/motordata.t";
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 class IdentCommands : public SessionTest {
  protected:
@@ -39,7 +30,7 @@ class IdentCommands : public SessionTest {
     SessionTest::SetUp();
     blocks::register_all();
     setenv("CLYDE_PLOT", "none", 1);
-    write("motordata.t", kMotorData);
+    write("motordata.t", motor_data());
   }
   const interp::LeastSquaresFit& fit() {
     EXPECT_TRUE(session().identification());
