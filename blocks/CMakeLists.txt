@@ -1,7 +1,7 @@
 # clyde_blocks_arm: rigid-arm dynamics over Denavit-Hartenberg chains (Newton-
 # Euler, CRBA, ABA), arm tables and the thesis arm. Depends on nothing of ours.
 clyde_room(clyde_blocks_arm blocks/arm
-  SOURCES arm/chain.cpp arm/dynamics.cpp arm/dh_table.cpp arm/thesis.cpp
+  SOURCES arm/chain.cpp arm/dynamics.cpp arm/table_lines.cpp arm/dh_table.cpp arm/thesis.cpp
   PUBLIC Eigen3::Eigen PRIVATE clyde_text)
 
 # clyde_blocks_beam: thesis chapter 4's one-link flexible arm (beam_exact,

@@ -1,9 +1,10 @@
-// Reading and writing arm tables (format in dh_table.hpp): a line splitter,
-// the leaves of the constant expressions (grammar in table_expression.hpp),
-// and the mapping of columns to Link fields.
+// Reading and writing arm tables (format in dh_table.hpp): the leaves of the
+// constant expressions (grammar in table_expression.hpp) and the mapping of
+// columns to Link fields, on the shared line reader (table_lines.hpp).
 #include "blocks/arm/dh_table.hpp"
 
 #include "blocks/arm/table_expression.hpp"
+#include "blocks/arm/table_lines.hpp"
 
 #include "interpreter/text/number_format.hpp"
 
@@ -21,12 +22,6 @@
 namespace clyde::blocks::arm {
 
 namespace {
-
-// One whitespace-separated column of a line; col is 1-based.
-struct Token {
-  std::string_view text;
-  int col;
-};
 
 // --- expressions ---------------------------------------------------------------
 
@@ -64,49 +59,20 @@ struct NumericLeaves {
 
 // --- the reader ------------------------------------------------------------------
 
-enum class Setting { Gravity, EndPoint, EndMass };
+using table::Token;
 
-class Reader {
+class Reader : table::LineReader {
  public:
-  Reader(std::string_view file) : file_(file) {}
+  using LineReader::LineReader;
 
   DhTable run(std::string_view text) {
-    int line_no = 0;
-    std::size_t start = 0;
-    while (start < text.size()) {
-      std::size_t end = text.find('\n', start);
-      if (end == std::string_view::npos) end = text.size();
-      std::string_view line = text.substr(start, end - start);
-      if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-      ++line_no;
-      read_line(line, line_no);
-      start = end + 1;
-    }
-    if (out_.chain.links.empty() && out_.errors.empty())
-      error(1, 1, "the table has no joint lines (a joint line starts with R or P)");
+    read_lines(text);
+    require_joints(out_.chain.links.size());
+    out_.errors = std::move(errors());
     return std::move(out_);
   }
 
  private:
-  void error(int line, int col, const std::string& message) {
-    out_.errors.push_back(std::string(file_) + ":" + std::to_string(line) + ":" +
-                          std::to_string(col) + ": error: " + message);
-  }
-
-  static std::vector<Token> split(std::string_view line) {
-    const std::size_t comment = line.find('"');
-    if (comment != std::string_view::npos) line = line.substr(0, comment);
-    std::vector<Token> tokens;
-    std::size_t i = 0;
-    while (i < line.size()) {
-      while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
-      const std::size_t b = i;
-      while (i < line.size() && line[i] != ' ' && line[i] != '\t') ++i;
-      if (i > b) tokens.push_back({line.substr(b, i - b), static_cast<int>(b) + 1});
-    }
-    return tokens;
-  }
-
   // The value of the expression `text`, which starts at column col, as field
   // `name`.
   std::optional<double> value(std::string_view text, int col, std::string_view name) {
@@ -114,11 +80,11 @@ class Reader {
     NumericLeaves::Parser e(text, leaves, " for '" + std::string(name) + "'");
     const std::optional<double> x = e.run();
     if (!x) {
-      error(line_, col + static_cast<int>(e.error_offset()), e.error());
+      error(col + static_cast<int>(e.error_offset()), e.error());
       return std::nullopt;
     }
     if (!std::isfinite(*x)) {
-      error(line_, col, "the value for '" + std::string(name) + "' is not a finite number ('" +
+      error(col, "the value for '" + std::string(name) + "' is not a finite number ('" +
                             std::string(text) + "')");
       return std::nullopt;
     }
@@ -129,61 +95,39 @@ class Reader {
   std::optional<double> column(const std::vector<Token>& t, std::size_t k, std::string_view name,
                                const char* hint = "") {
     if (k >= t.size()) {
-      error(line_, end_col_, "expected a number for '" + std::string(name) +
+      error(end_col(), "expected a number for '" + std::string(name) +
                                  "', found the end of the line" + hint);
       return std::nullopt;
     }
     return value(t[k].text, t[k].col, name);
   }
 
-  void read_line(std::string_view line, int line_no) {
-    line_ = line_no;
-    const std::size_t comment = line.find('"');
-    end_col_ = static_cast<int>(comment == std::string_view::npos ? line.size() : comment) + 1;
-    // Trailing blanks before the end or the comment do not move the column.
-    {
-      std::string_view body = line.substr(0, static_cast<std::size_t>(end_col_ - 1));
-      while (!body.empty() && (body.back() == ' ' || body.back() == '\t')) body.remove_suffix(1);
-      end_col_ = static_cast<int>(body.size()) + 1;
-    }
-    const std::vector<Token> t = split(line);
-    if (t.empty()) return;
+  void read_line(const std::vector<Token>& t) override {
     const std::string_view head = t[0].text;
     if (head == "R" || head == "P") return read_joint(t);
-    if (head == "gravity") return read_vector(t, Setting::Gravity, "gravity", out_.chain.gravity);
+    if (head == "gravity") return read_vector(t, "gravity", out_.chain.gravity);
     if (head == "end_point")
-      return read_vector(t, Setting::EndPoint, "end_point", out_.chain.end_point);
+      return read_vector(t, "end_point", out_.chain.end_point);
     if (head == "end_mass") return read_end_mass(t);
     if (head.size() == 1)
-      error(line_, t[0].col, "unknown joint type '" + std::string(head) +
+      error(t[0].col, "unknown joint type '" + std::string(head) +
                                  "'; a joint is R (revolute) or P (prismatic)");
     else
-      error(line_, t[0].col, "unknown setting '" + std::string(head) +
+      error(t[0].col, "unknown setting '" + std::string(head) +
                                  "'; a line starts with R, P, gravity, end_point or end_mass");
-  }
-
-  bool first_time(Setting s, const Token& head) {
-    auto& seen = seen_[static_cast<std::size_t>(s)];
-    if (seen != 0) {
-      error(line_, head.col, std::string(head.text) + " is given twice (first on line " +
-                                 std::to_string(seen) + ")");
-      return false;
-    }
-    seen = line_;
-    return true;
   }
 
   bool no_more(const std::vector<Token>& t, std::size_t k, std::string_view what) {
     if (k < t.size()) {
-      error(line_, t[k].col, "unexpected '" + std::string(t[k].text) + "' after " +
+      error(t[k].col, "unexpected '" + std::string(t[k].text) + "' after " +
                                  std::string(what));
       return false;
     }
     return true;
   }
 
-  void read_vector(const std::vector<Token>& t, Setting s, const char* name, Eigen::Vector3d& out) {
-    if (!first_time(s, t[0])) return;
+  void read_vector(const std::vector<Token>& t, const char* name, Eigen::Vector3d& out) {
+    if (!once(t[0])) return;
     Eigen::Vector3d v;
     const char* axes[3] = {" x", " y", " z"};
     for (int k = 0; k < 3; ++k) {
@@ -195,22 +139,20 @@ class Reader {
   }
 
   void read_end_mass(const std::vector<Token>& t) {
-    if (!first_time(Setting::EndMass, t[0])) return;
+    if (!once(t[0])) return;
     const auto x = column(t, 1, "end_mass");
     if (!x) return;
     if (*x < 0) {
-      error(line_, t[1].col, "the end mass is " + std::string(t[1].text) + "; it cannot be negative");
+      error(t[1].col, "the end mass is " + std::string(t[1].text) + "; it cannot be negative");
       return;
     }
     if (no_more(t, 2, "end_mass's value")) out_.chain.end_mass = *x;
   }
 
   void read_joint(const std::vector<Token>& t) {
-    static constexpr std::array<const char*, 11> kNames = {
-        "a", "alpha", "d", "theta", "mass", "cx", "cy", "cz", "Ixx", "Iyy", "Izz"};
-    std::array<double, 11> x{};
-    for (std::size_t k = 0; k < kNames.size(); ++k) {
-      const auto v = column(t, k + 1, kNames[k]);
+    std::array<double, table::kLinkColumns.size()> x{};
+    for (std::size_t k = 0; k < x.size(); ++k) {
+      const auto v = column(t, k + 1, table::kLinkColumns[k]);
       if (!v) return;
       x[k] = *v;
     }
@@ -231,12 +173,11 @@ class Reader {
     field_col[static_cast<int>(LinkField::Com)] = t[6].col;
     field_col[static_cast<int>(LinkField::Inertia)] = t[9].col;
 
-    std::size_t k = 12;
-    if (k < t.size() && t[k].text.find('=') == std::string_view::npos) {
-      static constexpr const char* kProducts[3] = {"Ixy", "Ixz", "Iyz"};
+    std::size_t k = table::kAfterLink;
+    if (table::products_follow(t)) {
       std::array<double, 3> p{};
       for (int j = 0; j < 3; ++j) {
-        const auto v = column(t, k + static_cast<std::size_t>(j), kProducts[j],
+        const auto v = column(t, k + static_cast<std::size_t>(j), table::kProductColumns[j],
                               " (the off-diagonal inertias come as three: Ixy Ixz Iyz)");
         if (!v) return;
         p[static_cast<std::size_t>(j)] = *v;
@@ -247,32 +188,22 @@ class Reader {
       k += 3;
     }
 
-    static constexpr std::array<const char*, 4> kSettings = {"friction", "spring", "rest", "damper"};
     static constexpr std::array<LinkField, 4> kSettingField = {
         LinkField::Friction, LinkField::Spring, LinkField::Rest, LinkField::Damper};
     std::array<bool, 4> given{};
     for (; k < t.size(); ++k) {
+      const auto setting = joint_setting(t[k]);
+      if (!setting) return;
+      const std::size_t s = *setting;
       const std::string_view tok = t[k].text;
       const std::size_t eq = tok.find('=');
-      if (eq == std::string_view::npos) {
-        error(line_, t[k].col, "expected a setting friction=, spring=, rest= or damper=, found '" +
-                                   std::string(tok) + "'");
-        return;
-      }
-      const std::string_view key = tok.substr(0, eq);
-      std::size_t s = 0;
-      while (s < kSettings.size() && key != kSettings[s]) ++s;
-      if (s == kSettings.size()) {
-        error(line_, t[k].col, "unknown setting '" + std::string(key) +
-                                   "'; a joint line takes friction=, spring=, rest= and damper=");
-        return;
-      }
       if (given[s]) {
-        error(line_, t[k].col, std::string(kSettings[s]) + " is given twice on this line");
+        error(t[k].col, std::string(table::kJointSettings[s]) + " is given twice on this line");
         return;
       }
       given[s] = true;
-      const auto v = value(tok.substr(eq + 1), t[k].col + static_cast<int>(eq) + 1, kSettings[s]);
+      const auto v = value(tok.substr(eq + 1), t[k].col + static_cast<int>(eq) + 1,
+                         table::kJointSettings[s]);
       if (!v) return;
       double* target[4] = {&link.friction, &link.spring, &link.rest, &link.damper};
       *target[s] = *v;
@@ -280,18 +211,14 @@ class Reader {
     }
 
     if (const auto p = check_link(link)) {
-      error(line_, field_col[static_cast<int>(p->field)],
+      error(field_col[static_cast<int>(p->field)],
             "link " + std::to_string(out_.chain.links.size() + 1) + ": " + p->message);
       return;
     }
     out_.chain.links.push_back(link);
   }
 
-  std::string_view file_;
   DhTable out_;
-  int line_ = 0;
-  int end_col_ = 1;
-  std::array<int, 3> seen_{};  // line of each setting, 0 if not yet given
 };
 
 // --- the writer --------------------------------------------------------------------
@@ -322,15 +249,9 @@ DhTable parse_dh_table(std::string_view text, std::string_view file_name) {
 }
 
 DhTable read_dh_table(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    DhTable out;
-    out.errors.push_back(path + ": error: cannot open the file (" + std::strerror(errno) + ")");
-    return out;
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_dh_table(text.str(), path);
+  DhTable out;
+  const std::optional<std::string> text = table::read_table_file(path, out.errors);
+  return text ? parse_dh_table(*text, path) : out;
 }
 
 std::string write_dh_table(const Chain& chain) {

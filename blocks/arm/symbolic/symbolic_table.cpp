@@ -1,13 +1,13 @@
 // Reading symbolic arm tables: the numeric table's line format
-// (dh_table.hpp) with every column an exact expression over names.
+// (dh_table.hpp, read by table_lines.hpp's LineReader) with every column an
+// exact expression over names (grammar in table_expression.hpp).
 #include "blocks/arm/symbolic/symbolic_table.hpp"
 
 #include "blocks/arm/table_expression.hpp"
+#include "blocks/arm/table_lines.hpp"
 
 #include <cctype>
-#include <cerrno>
 #include <cstring>
-#include <fstream>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -43,10 +43,7 @@ double to_double(const ex& e) {
 
 namespace {
 
-struct Token {
-  std::string_view text;
-  int col;
-};
+using table::Token;
 
 bool reserved(const std::string& name) {
   if (name == "pi" || name == "t") return true;
@@ -168,39 +165,23 @@ std::optional<ex> parse(std::string_view text, std::map<std::string, GiNaC::symb
   return x;
 }
 
-class Reader {
+class Reader : table::LineReader {
  public:
-  explicit Reader(std::string_view file) : file_(file) {}
+  using LineReader::LineReader;
 
   SymTable run(std::string_view text) {
-    int n = 0;
-    std::size_t start = 0;
-    while (start < text.size()) {
-      std::size_t end = text.find('\n', start);
-      if (end == std::string_view::npos) end = text.size();
-      std::string_view line = text.substr(start, end - start);
-      if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-      line_ = ++n;
-      read_line(line);
-      start = end + 1;
-    }
-    if (out_.chain.links.empty() && out_.errors.empty())
-      error(1, "the table has no joint lines (a joint line starts with R or P)");
+    read_lines(text);
+    require_joints(out_.chain.links.size());
     for (const auto& [name, value] : out_.chain.values)
       if (!symbols_.count(name) || !is_used(name))
-        out_.errors.push_back(std::string(file_) + ":" + std::to_string(value_line_[name]) +
-                              ":1: error: value given for '" + name +
-                              "', which no entry of the table uses");
+        error_at(value_line_[name], 1,
+                 "value given for '" + name + "', which no entry of the table uses");
+    out_.errors = std::move(errors());
     return std::move(out_);
   }
 
  private:
   bool is_used(const std::string& name) const { return used_.count(name) > 0; }
-
-  void error(int col, const std::string& m) {
-    out_.errors.push_back(std::string(file_) + ":" + std::to_string(line_) + ":" +
-                          std::to_string(col) + ": error: " + m);
-  }
 
   std::optional<ex> value(const Token& t, std::string_view name, bool count_use = true) {
     std::string err;
@@ -221,31 +202,13 @@ class Reader {
 
   std::optional<ex> column(const std::vector<Token>& t, std::size_t k, std::string_view name) {
     if (k >= t.size()) {
-      error(end_col_, "expected a value for '" + std::string(name) + "', found the end of the line");
+      error(end_col(), "expected a value for '" + std::string(name) + "', found the end of the line");
       return std::nullopt;
     }
     return value(t[k], name);
   }
 
-  static std::vector<Token> split(std::string_view line) {
-    std::vector<Token> out;
-    std::size_t i = 0;
-    while (i < line.size()) {
-      while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
-      const std::size_t b = i;
-      while (i < line.size() && line[i] != ' ' && line[i] != '\t') ++i;
-      if (i > b) out.push_back({line.substr(b, i - b), static_cast<int>(b) + 1});
-    }
-    return out;
-  }
-
-  void read_line(std::string_view line) {
-    const std::size_t comment = line.find('"');
-    if (comment != std::string_view::npos) line = line.substr(0, comment);
-    while (!line.empty() && (line.back() == ' ' || line.back() == '\t')) line.remove_suffix(1);
-    end_col_ = static_cast<int>(line.size()) + 1;
-    const std::vector<Token> t = split(line);
-    if (t.empty()) return;
+  void read_line(const std::vector<Token>& t) override {
     const std::string_view head = t[0].text;
     if (head == "R" || head == "P") return read_joint(t);
     if (head == "gravity") return read_vector(t, out_.chain.gravity);
@@ -258,17 +221,6 @@ class Reader {
     if (head == "value") return read_value(t);
     error(t[0].col, "unknown line '" + std::string(head) +
                         "'; a line starts with R, P, gravity, end_point, end_mass or value");
-  }
-
-  bool once(const Token& head) {
-    int& seen = seen_[std::string(head.text)];
-    if (seen) {
-      error(head.col, std::string(head.text) + " is given twice (first on line " +
-                          std::to_string(seen) + ")");
-      return false;
-    }
-    seen = line_;
-    return true;
   }
 
   void no_more(const std::vector<Token>& t, std::size_t k) {
@@ -290,7 +242,7 @@ class Reader {
 
   void read_value(const std::vector<Token>& t) {
     if (t.size() < 3) {
-      error(end_col_, "expected 'value NAME NUMBER'");
+      error(end_col(), "expected 'value NAME NUMBER'");
       return;
     }
     const std::string name(t[1].text);
@@ -319,16 +271,14 @@ class Reader {
       return;
     }
     out_.chain.values[name] = *x;
-    value_line_[name] = line_;
+    value_line_[name] = line();
     no_more(t, 3);
   }
 
   void read_joint(const std::vector<Token>& t) {
-    static const char* kNames[11] = {"a",  "alpha", "d",  "theta", "mass", "cx",
-                                     "cy", "cz",    "Ixx", "Iyy",  "Izz"};
-    ex x[11];
-    for (std::size_t k = 0; k < 11; ++k) {
-      const auto v = column(t, k + 1, kNames[k]);
+    ex x[table::kLinkColumns.size()];
+    for (std::size_t k = 0; k < table::kLinkColumns.size(); ++k) {
+      const auto v = column(t, k + 1, table::kLinkColumns[k]);
       if (!v) return;
       x[k] = *v;
     }
@@ -346,12 +296,11 @@ class Reader {
                           ": the mass is negative; a mass cannot be negative");
       return;
     }
-    std::size_t k = 12;
-    if (k < t.size() && t[k].text.find('=') == std::string_view::npos) {
-      static const char* kProducts[3] = {"Ixy", "Ixz", "Iyz"};
+    std::size_t k = table::kAfterLink;
+    if (table::products_follow(t)) {
       ex p[3];
       for (std::size_t j = 0; j < 3; ++j) {
-        const auto v = column(t, k + j, kProducts[j]);
+        const auto v = column(t, k + j, table::kProductColumns[j]);
         if (!v) return;
         p[j] = *v;
       }
@@ -361,30 +310,21 @@ class Reader {
       k += 3;
     }
     for (; k < t.size(); ++k) {
+      const auto setting = joint_setting(t[k]);
+      if (!setting) return;
       const std::string_view tok = t[k].text;
       const std::size_t eq = tok.find('=');
-      const std::string key(tok.substr(0, eq));
-      ex* target = key == "friction" ? &l.friction
-                   : key == "spring" ? &l.spring
-                   : key == "rest"   ? &l.rest
-                   : key == "damper" ? &l.damper
-                                     : nullptr;
-      if (eq == std::string_view::npos || !target) {
-        error(t[k].col, "expected a setting friction=, spring=, rest= or damper=, found '" +
-                            std::string(tok) + "'");
-        return;
-      }
-      const auto v = value({tok.substr(eq + 1), t[k].col + static_cast<int>(eq) + 1}, key);
+      const auto v = value({tok.substr(eq + 1), t[k].col + static_cast<int>(eq) + 1},
+                           table::kJointSettings[*setting]);
       if (!v) return;
-      *target = *v;
+      ex* target[4] = {&l.friction, &l.spring, &l.rest, &l.damper};
+      *target[*setting] = *v;
     }
     out_.chain.links.push_back(l);
   }
 
-  std::string_view file_;
   SymTable out_;
-  int line_ = 0, end_col_ = 1;
-  std::map<std::string, int> seen_, value_line_;
+  std::map<std::string, int> value_line_;
   std::map<std::string, GiNaC::symbol> symbols_;
   std::vector<GiNaC::symbol> order_;
   std::set<std::string> used_;
@@ -406,15 +346,9 @@ SymTable parse_sym_table(std::string_view text, std::string_view file_name) {
 }
 
 SymTable read_sym_table(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    SymTable out;
-    out.errors.push_back(path + ": error: cannot open the file (" + std::strerror(errno) + ")");
-    return out;
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_sym_table(text.str(), path);
+  SymTable out;
+  const std::optional<std::string> text = table::read_table_file(path, out.errors);
+  return text ? parse_sym_table(*text, path) : out;
 }
 
 }  // namespace clyde::blocks::arm::symbolic
