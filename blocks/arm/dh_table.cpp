@@ -10,13 +10,11 @@
 
 #include <array>
 #include <cctype>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstring>
-#include <fstream>
 #include <numbers>
 #include <optional>
+#include <string>
 #include <sstream>
 
 namespace clyde::blocks::arm {
@@ -249,9 +247,7 @@ DhTable parse_dh_table(std::string_view text, std::string_view file_name) {
 }
 
 DhTable read_dh_table(const std::string& path) {
-  DhTable out;
-  const std::optional<std::string> text = table::read_table_file(path, out.errors);
-  return text ? parse_dh_table(*text, path) : out;
+  return table::read_table<DhTable>(path, parse_dh_table);
 }
 
 std::string write_dh_table(const Chain& chain) {

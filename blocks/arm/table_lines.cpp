@@ -8,9 +8,7 @@
 
 namespace clyde::blocks::arm::table {
 
-namespace {
-
-std::vector<Token> split(std::string_view line) {
+std::vector<Token> split_columns(std::string_view line) {
   std::vector<Token> tokens;
   std::size_t i = 0;
   while (i < line.size()) {
@@ -21,8 +19,6 @@ std::vector<Token> split(std::string_view line) {
   }
   return tokens;
 }
-
-}  // namespace
 
 bool products_follow(const std::vector<Token>& t) {
   return kAfterLink < t.size() && t[kAfterLink].text.find('=') == std::string_view::npos;
@@ -53,7 +49,7 @@ void LineReader::read_lines(std::string_view text) {
     // Trailing blanks before the end or the comment do not move the column.
     while (!line.empty() && (line.back() == ' ' || line.back() == '\t')) line.remove_suffix(1);
     end_col_ = static_cast<int>(line.size()) + 1;
-    const std::vector<Token> t = split(line);
+    const std::vector<Token> t = split_columns(line);
     if (!t.empty()) read_line(t);
     start = end + 1;
   }

@@ -32,6 +32,9 @@ inline constexpr std::array<const char*, 4> kJointSettings = {"friction", "sprin
 // The column of the first off-diagonal inertia, or of the first setting.
 inline constexpr std::size_t kAfterLink = kLinkColumns.size() + 1;
 
+// The whitespace-separated columns of a line (comments are the caller's).
+std::vector<Token> split_columns(std::string_view line);
+
 // Whether the columns after a link's eleven are the three products (the
 // first has no '=') rather than settings.
 bool products_follow(const std::vector<Token>& t);
@@ -40,6 +43,15 @@ bool products_follow(const std::vector<Token>& t);
 // (reason)" added to errors.
 std::optional<std::string> read_table_file(const std::string& path,
                                            std::vector<std::string>& errors);
+
+// A table read from its file with parse(text, path), or Table{} holding the
+// error that it cannot be opened.
+template <class Table, class Parse>
+Table read_table(const std::string& path, Parse parse) {
+  Table out;
+  const std::optional<std::string> text = read_table_file(path, out.errors);
+  return text ? parse(*text, path) : out;
+}
 
 class LineReader {
  public:

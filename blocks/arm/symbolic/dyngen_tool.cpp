@@ -8,6 +8,7 @@
 #include "blocks/arm/symbolic/derive.hpp"
 #include "blocks/arm/symbolic/emit.hpp"
 #include "blocks/arm/symbolic/symbolic_table.hpp"
+#include "blocks/arm/table_lines.hpp"
 
 namespace clyde::blocks::arm::symbolic {
 
@@ -18,15 +19,11 @@ struct Word {
   std::size_t col;
 };
 
+// The arguments split as a table's columns, with 0-based columns for ToolError.
 std::vector<Word> words(std::string_view s) {
   std::vector<Word> out;
-  std::size_t i = 0;
-  while (i < s.size()) {
-    while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
-    const std::size_t b = i;
-    while (i < s.size() && s[i] != ' ' && s[i] != '\t') ++i;
-    if (i > b) out.push_back({std::string(s.substr(b, i - b)), b});
-  }
+  for (const table::Token& t : table::split_columns(s))
+    out.push_back({std::string(t.text), static_cast<std::size_t>(t.col - 1)});
   return out;
 }
 

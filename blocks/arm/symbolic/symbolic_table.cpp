@@ -346,9 +346,7 @@ SymTable parse_sym_table(std::string_view text, std::string_view file_name) {
 }
 
 SymTable read_sym_table(const std::string& path) {
-  SymTable out;
-  const std::optional<std::string> text = table::read_table_file(path, out.errors);
-  return text ? parse_sym_table(*text, path) : out;
+  return table::read_table<SymTable>(path, parse_sym_table);
 }
 
 }  // namespace clyde::blocks::arm::symbolic
