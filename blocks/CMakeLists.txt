@@ -1,7 +1,7 @@
 # clyde_blocks_arm: rigid-arm dynamics over Denavit-Hartenberg chains (Newton-
 # Euler, CRBA, ABA), arm tables and the thesis arm. Depends on nothing of ours.
 clyde_room(clyde_blocks_arm blocks/arm
-  SOURCES arm/chain.cpp arm/dynamics.cpp arm/dh_table.cpp arm/thesis.cpp
+  SOURCES arm/chain.cpp arm/dynamics.cpp arm/table_lines.cpp arm/dh_table.cpp arm/thesis.cpp
   PUBLIC Eigen3::Eigen PRIVATE clyde_text)
 
 # clyde_blocks_beam: thesis chapter 4's one-link flexible arm (beam_exact,
@@ -46,14 +46,15 @@ clyde_room(clyde_blocks_control blocks/control
 
 # clyde_blocks_dyngen: symbolic arm dynamics with GiNaC (issue 12): symbolic
 # arm tables, Newton-Euler and Lagrange-Euler derivations, the multiple-angle
-# form and the writers. GiNaC is included here and nowhere else; few
+# form and the writers; it shares the arm room's table grammar
+# (blocks/arm/table_expression.hpp). GiNaC is included here and nowhere else; few
 # translation units, since its headers are heavy.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
 clyde_room(clyde_blocks_dyngen blocks/arm/symbolic
   SOURCES arm/symbolic/symbolic_table.cpp arm/symbolic/derive.cpp arm/symbolic/trig_form.cpp
           arm/symbolic/emit.cpp arm/symbolic/dyngen_tool.cpp
-  PUBLIC PkgConfig::GINAC clyde_system)
+  PUBLIC PkgConfig::GINAC clyde_blocks_arm clyde_system)
 
 # clyde_blocks: the native blocks (arm, mq3, springbeam, import, tf, ss, the
 # beams, dcmotor, the sources, the controllers) and their registration; they
