@@ -25,7 +25,7 @@ struct ToolError {
 using ToolFunction = std::function<std::optional<ToolError>(std::string_view args, std::ostream& out)>;
 
 struct ToolType {
-  std::string name = {};   // lower case
+  std::string name = {};   // made lower case when registered
   std::string usage = {};  // "dyngen FILE [ne|le] [...]"
   std::string summary = {};
   ToolFunction run = {};
