@@ -193,18 +193,24 @@ endforeach()
 set_tests_properties(layering.compile_cannot_see_session PROPERTIES
   PASS_REGULAR_EXPRESSION "interpreter/session/session.hpp: No such file")
 
-# The Python module against Debian's Python (docs/python.md).
+# The Python package against Debian's Python (docs/python.md): the session
+# by unittest, docs/python.md's examples by doctest, and the sweeps on a
+# Dask LocalCluster (python.dask and the docs' Dask section: skipped, with
+# a message, when Dask cannot be imported).
 if(TARGET clyde_python)
+  set(python_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python;CLYDE_PATH=${CMAKE_CURRENT_SOURCE_DIR}/python:${CMAKE_CURRENT_SOURCE_DIR}/e2e/cases")
   add_test(NAME python.session
            COMMAND /usr/bin/python3 -m unittest -v test_session
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
-  set_tests_properties(python.session PROPERTIES LABELS python
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;CLYDE_PATH=${CMAKE_CURRENT_SOURCE_DIR}/python:${CMAKE_CURRENT_SOURCE_DIR}/e2e/cases")
-endif()
-if(TARGET clyde_python)
   add_test(NAME python.docs
-           COMMAND /usr/bin/python3 -c "import doctest, sys; f, n = doctest.testfile(sys.argv[1], module_relative=False, optionflags=doctest.ELLIPSIS); sys.exit(1 if f or not n else 0)" ${PROJECT_SOURCE_DIR}/docs/python.md
+           COMMAND /usr/bin/python3 doctest_doc.py ${PROJECT_SOURCE_DIR}/docs/python.md
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
-  set_tests_properties(python.docs PROPERTIES LABELS python
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;CLYDE_PATH=${CMAKE_CURRENT_SOURCE_DIR}/python:${CMAKE_CURRENT_SOURCE_DIR}/e2e/cases")
+  add_test(NAME python.docs.dask
+           COMMAND /usr/bin/python3 doctest_doc.py ${PROJECT_SOURCE_DIR}/docs/python.md --dask
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  add_test(NAME python.dask
+           COMMAND /usr/bin/python3 test_dask.py
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.session python.docs python.docs.dask python.dask PROPERTIES
+                       LABELS python ENVIRONMENT "${python_env}" SKIP_RETURN_CODE 77)
 endif()

@@ -1,4 +1,5 @@
-// The `clyde` Python module: pybind11 bindings of PythonSession and of runs
+// The `clyde._clyde` extension (re-exported by the package `clyde`,
+// clyde/__init__.py): pybind11 bindings of PythonSession and of runs
 // (python_session.hpp holds what they do). A run's columns are NumPy views
 // of the stored samples, read-only, that keep the run alive: nothing is
 // copied after the simulation stored it.
@@ -40,7 +41,7 @@ std::vector<std::pair<std::string, double>> pairs(const py::kwargs& kw) {
 
 }  // namespace
 
-PYBIND11_MODULE(clyde, m) {
+PYBIND11_MODULE(_clyde, m) {
   m.doc() = "Clyde, a SIMNON-style simulation language for robot manipulators (docs/python.md)";
   clyde::blocks::register_all();
 
