@@ -213,4 +213,11 @@ if(TARGET clyde_python)
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python.session python.docs python.docs.dask python.dask PROPERTIES
                        LABELS python ENVIRONMENT "${python_env}" SKIP_RETURN_CODE 77)
+  # A short run keeps the sweep benchmark working; its figures are read
+  # from full runs (docs/python.md, "Choosing the batch size").
+  add_test(NAME bench.python_dask
+           COMMAND /usr/bin/python3 bench_dask.py --points 32 --batches 4,16 --models decay
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(bench.python_dask PROPERTIES LABELS bench
+                       ENVIRONMENT "${python_env}" SKIP_RETURN_CODE 77)
 endif()

@@ -21,12 +21,12 @@ import numpy as np
 
 import clyde
 
-# Grid points per task, at most. From tests/python/bench_dask.py on this
-# machine (docs/python.md, "Choosing the batch size"): a Dask task costs
-# about 1.5 ms beyond its runs (scheduling, pickling, the round trip),
-# against 0.3 ms for a run of the three-link arm over 2 s; 64 points put
-# that overhead under 10 % even for runs ten times shorter.
-DEFAULT_BATCH = 64
+# Grid points per task, at most. From tests/python/bench_dask.py
+# (docs/python.md, "Choosing the batch size"): a Dask task costs 3.7 to
+# 5.5 ms of CPU beyond its runs (scheduling, pickling, the round trips),
+# against 0.73 ms for a run of the three-link arm over 2 s; 128 points
+# keep that overhead near a twentieth.
+DEFAULT_BATCH = 128
 # Tasks per worker thread, at least, when the grid is small enough that
 # DEFAULT_BATCH would leave some idle: a balanced load, and a worker that
 # dies takes a small share of the sweep with it.
@@ -102,13 +102,13 @@ def sweep(model_files, grid, outputs=(), client=None, *, simu, trajectories=(),
     batch_size: grid points per task (default: DEFAULT_BATCH, fewer when
     the grid is small). Returns a SweepResult; raises clyde.Error when the
     model does not load or a name is unknown."""
-    model = _model(model_files, list(grid), _names(outputs), _names(trajectories), commands)
-    values = np.column_stack([np.asarray(grid[n], dtype=float).ravel() for n in grid]) \
-        if grid else np.zeros((0, 0))
     lengths = {n: np.asarray(grid[n]).size for n in grid}
     if len(set(lengths.values())) > 1:
         raise ValueError(f"the grid's names have different numbers of values: {lengths}")
     t0, t1, dt = _simu_args(simu)
+    model = _model(model_files, list(grid), _names(outputs), _names(trajectories), commands)
+    values = np.column_stack([np.asarray(grid[n], dtype=float).ravel() for n in grid]) \
+        if grid else np.zeros((0, 0))
     if client is None:
         with local_client(workers) as own:
             return _sweep(own, model, grid, values, (t0, t1, dt), batch_size)
@@ -165,7 +165,7 @@ def _model(model_files, grid, outputs, trajectories, commands):
     files, syst = [], []
     for arg in _names(model_files):
         # NAME=FILE names the loaded system; FILE alone keeps its own name.
-        prefix, _, target = arg.rpartition("=") if "=" in arg.split("(")[0] else ("", "", arg)
+        prefix, _, target = arg.partition("=") if "=" in arg.split("(")[0] else ("", "", arg)
         path = _find(target)
         if path is None:
             syst.append(("as is", arg))
