@@ -23,6 +23,7 @@ import numpy as np
 import clyde
 import clyde.dask
 
+HERE = os.path.dirname(os.path.abspath(__file__))
 client = None
 
 
@@ -122,6 +123,19 @@ class SweepTest(unittest.TestCase):
         self.assertEqual(len(loads), 2)
         self.assertEqual({n for w in loads.values() for n in w.values()}, {1})
 
+    def test_a_model_of_several_files_with_qualified_names(self):
+        # The thesis arm: three files shipped, a parameter named as at the prompt.
+        thesis = os.path.join(HERE, "..", "..", "scripts", "thesis")
+        files = [os.path.join(thesis, f) for f in ("ThreeLinkSys.t", "MQValue.t", "ConnectingSys.t")]
+        grid = {"m3[MQValue]": [5.0, 7.5, 10.0, 12.5, 15.0]}
+        r = clyde.dask.sweep(files, grid, ["theta2", "theta3"], client, simu=(0, 1, 0.01),
+                             batch_size=2)
+        final, _, errors = one_by_one(files, grid, ["theta2", "theta3"], [], (0, 1, 0.01))
+        self.assertEqual(r.errors, errors)
+        assert_bits_equal(self, r["theta2"], final["theta2"])
+        assert_bits_equal(self, r["theta3"], final["theta3"])
+        self.assertEqual(len(set(r["theta2"])), 5)  # the mass changes the motion
+
     def test_a_failed_run_is_reported_for_its_point(self):
         # x = x0/(1 - x0 t) leaves every number at t = 1/x0: only x0 = 1 fails by t = 2.
         grid = {"x": [-1.0, 0.0, 0.25, 1.0, 0.4]}
@@ -170,7 +184,7 @@ class SweepTest(unittest.TestCase):
         self.assertNotIn(killed, pids.values())
 
     def test_a_model_that_does_not_load_raises_naming_its_file(self):
-        typo = os.path.join(os.path.dirname(os.path.abspath(__file__)), "typo.t")
+        typo = os.path.join(HERE, "typo.t")
         with self.assertRaises(clyde.Error) as e:
             clyde.dask.sweep([typo], {"k": [1, 2]}, ["x"], client, simu=(0, 1))
         self.assertIn(typo + ":", str(e.exception))
