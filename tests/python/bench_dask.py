@@ -1,21 +1,23 @@
 """Sweep throughput on a Dask LocalCluster against the same runs made one by
 one in this process, and the per-task overhead (docs/python.md, "Choosing
-the batch size"). Not a test: figures, to be read.
+the batch size"). Figures, to be read; CTest runs it briefly so that it
+keeps working.
 
     PYTHONPATH=build/python CLYDE_PATH=scripts/thesis:tests/e2e/cases \\
         /usr/bin/python3 tests/python/bench_dask.py [--workers 2] [--points 512]
 
 For each model, times N runs one by one in one Session (r: seconds per
-run, the best of three), then sweeps of the same N points on the cluster at several batch
-sizes b (after one sweep that loads the model on every worker). With W
-workers, a sweep takes about T(b) = c + N/W (r' + o/b): c its fixed cost
-(submitting, gathering, assembling), r' a run on a worker, o a task's
-overhead beyond its runs; a least-squares fit of T W / N against 1/b gives
-o (the slope) and r' + c W / N (the intercept). A one-point sweep's time is
-c + o + r', its latency. The same fit of the CPU time the processes used
-(this one: client, scheduler, nannies; and the workers) per run gives a
-task's CPU cost, less changed than wall times by a machine's other load. Exits 77 (CTest's SKIP_RETURN_CODE) when Dask
-cannot be imported."""
+run, the best of three), then sweeps of the same N points on the cluster
+at several batch sizes b (after one sweep that loads the model on every
+worker). With W workers, a sweep takes about T(b) = c + N/W (r' + o/b):
+c its fixed cost (submitting, gathering, assembling), r' a run on a
+worker, o a task's overhead beyond its runs; a least-squares fit of
+T W / N against 1/b gives o (the slope) and r' + c W / N (the intercept).
+A one-point sweep's time is c + o + r', its latency. The same fit of the
+CPU time the processes used per run (this one: client, scheduler,
+nannies; and the workers) gives a task's CPU cost, less changed than wall
+times by a machine's other load. Exits 77 (CTest's SKIP_RETURN_CODE) when
+Dask cannot be imported."""
 import argparse
 import os
 import sys
@@ -115,7 +117,8 @@ def main():
             print(f"  fit: a task's overhead {overhead * 1e3:.2f} ms; a run on a worker with"
                   f" the sweep's fixed cost shared {intercept * 1e6:.0f} us;"
                   f" a one-point sweep {latency * 1e3:.1f} ms")
-            print(f"  CPU fit: a task {cpu_overhead * 1e3:.2f} ms, a run {cpu_intercept * 1e6:.0f} us"
+            print(f"  CPU fit: a task {cpu_overhead * 1e3:.2f} ms,"
+                  f" a run {cpu_intercept * 1e6:.0f} us"
                   f" (in-process {r_cpu * 1e6:.0f} us)")
             sys.stdout.flush()
 

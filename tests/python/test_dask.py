@@ -126,7 +126,8 @@ class SweepTest(unittest.TestCase):
     def test_a_model_of_several_files_with_qualified_names(self):
         # The thesis arm: three files shipped, a parameter named as at the prompt.
         thesis = os.path.join(HERE, "..", "..", "scripts", "thesis")
-        files = [os.path.join(thesis, f) for f in ("ThreeLinkSys.t", "MQValue.t", "ConnectingSys.t")]
+        files = [os.path.join(thesis, f)
+                 for f in ("ThreeLinkSys.t", "MQValue.t", "ConnectingSys.t")]
         grid = {"m3[MQValue]": [5.0, 7.5, 10.0, 12.5, 15.0]}
         r = clyde.dask.sweep(files, grid, ["theta2", "theta3"], client, simu=(0, 1, 0.01),
                              batch_size=2)

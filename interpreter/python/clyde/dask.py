@@ -173,7 +173,8 @@ def _model(model_files, grid, outputs, trajectories, commands):
         with open(path, encoding="utf-8") as f:
             files.append((path, os.path.basename(path), f.read()))
         syst.append(("file", prefix + "=" if prefix else "", len(files) - 1))
-    key = hashlib.sha256(repr((files, syst, commands, grid, outputs, trajectories)).encode()).hexdigest()
+    identity = repr((files, syst, commands, grid, outputs, trajectories))
+    key = hashlib.sha256(identity.encode()).hexdigest()
     return _Model(tuple(files), tuple(syst), commands, tuple(grid), outputs, trajectories, key)
 
 
@@ -321,7 +322,8 @@ def _run_points(loaded, model, values, times):
 # --- Back on the client ---------------------------------------------------
 
 def _assemble(model, grid, n, batches):
-    final = np.concatenate([b[0] for b in batches]) if batches else np.zeros((0, len(model.outputs)))
+    final = np.concatenate([b[0] for b in batches]) if batches \
+        else np.zeros((0, len(model.outputs)))
     runs = [r for b in batches for r in b[1]]
     errors = [e for b in batches for e in b[2]]
     t_reached = np.concatenate([b[3] for b in batches]) if batches else np.zeros(0)
