@@ -29,13 +29,13 @@ clyde_room(clyde_blocks_motor blocks/motor
   SOURCES motor/dc_motor.cpp
   PUBLIC clyde_system)
 
-# clyde_blocks_sources: signal sources (step, ramp, sine, square, pulse, prbs,
+# clyde_blocks_sources: signal sources (step, ramp, sine, square, pulse, prbs, noise,
 # table), the maximal-length LFSR behind prbs, and the CSV reading and sample
 # holds that table shares with import.
 clyde_room(clyde_blocks_sources blocks/sources
   SOURCES sources/edges.cpp sources/lfsr.cpp sources/csv_columns.cpp sources/sample_hold.cpp
           sources/step.cpp sources/ramp.cpp sources/sine.cpp sources/square.cpp sources/pulse.cpp
-          sources/prbs.cpp sources/table.cpp
+          sources/prbs.cpp sources/noise.cpp sources/table.cpp
   PUBLIC clyde_system PRIVATE clyde_text)
 
 # clyde_blocks_control: sampled controllers (pid, and dsc1, the Quin DSC-1 of

@@ -13,6 +13,7 @@
 #include "blocks/linear/transfer_function.hpp"
 #include "blocks/motor/dc_motor.hpp"
 #include "blocks/mq3_block.hpp"
+#include "blocks/sources/noise.hpp"
 #include "blocks/sources/prbs.hpp"
 #include "blocks/sources/pulse.hpp"
 #include "blocks/sources/ramp.hpp"
@@ -85,7 +86,7 @@ void register_all() {
        .make = &DcMotorBlock::make});
   for (interp::BlockType source : {sources::step_type(), sources::ramp_type(), sources::sine_type(),
                                    sources::square_type(), sources::pulse_type(), sources::prbs_type(),
-                                   sources::table_type()})
+                                   sources::noise_type(), sources::table_type()})
     interp::register_block(std::move(source));
   interp::register_block(control::pid_type());
   interp::register_block(control::dsc1_type());

@@ -57,6 +57,7 @@ clyde_room(clyde_analysis ${I}/analysis
 clyde_room(clyde_ident ${I}/ident
            SOURCES ident/state_variable_filter.cpp ident/least_squares.cpp
                    ident/dcmotor_structure.cpp ident/fit_results.cpp
+                   ident/dcmotor_simulation.cpp
            PUBLIC clyde_run Eigen3::Eigen PRIVATE clyde_analysis clyde_text)
 
 # The operating system: child processes, temporary files.

@@ -3,7 +3,9 @@
 // there with few steps, breaking away under a ramp exactly when the drive
 // reaches f1, reversing without sticking, and staying stuck under a sine
 // inside the friction band; a step of a sampled drive breaks it away at
-// the sample.
+// the sample; and the energy balance of the friction over a run with
+// reversals and sticking.
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -137,6 +139,59 @@ END
   EXPECT_EQ(breaks[0], 1.5);  // the sample after t = 1 makes q = 40
   const double w = (40 - kF1) / kA1 * (1 - std::exp(-kA1 * 1.5 / kA0));
   EXPECT_NEAR(final_value("w"), w, 1e-8);
+}
+
+TEST_F(DcMotor, TheDrivesWorkIsTheEnergyStoredPlusWhatTheFrictionDissipated) {
+  // int u w dt = [a0 w^2/2 + a2 y^2/2] + int a1 w^2 dt + int F w dt, with
+  // F w = f1 w forwards, f2 |w| backwards and 0 while stuck (w = 0): the
+  // meter integrates the three powers beside the motor (a2 = 0.5, the
+  // default), under a drive that reverses the motor and, near its own
+  // zeros, leaves it stuck for a while.
+  drive("35*sin(2*t) + 8*sin(5.3*t)");
+  write("meter.t", R"(CONTINUOUS SYSTEM meter
+INPUT drive speed torque
+STATE work viscous coulomb
+DER dwork dviscous dcoulomb
+dwork = drive*speed
+dviscous = a1*speed*speed
+dcoulomb = torque*speed
+a1: 3
+END
+)");
+  write("wire.t", "CONNECTING SYSTEM wire\nu[m] = r[src]\ndrive[meter] = r[src]\nspeed[meter] = w[m]\n"
+                  "torque[meter] = friction[m]\nEND\n");
+  ASSERT_TRUE(run("syst m=dcmotor src meter wire\nstore y w work viscous coulomb stuck\nerror 1e-11\n"
+                  "simu 0 10 0.01")) << err();
+  // Turning both ways (through a stop or straight across zero speed) and
+  // stuck in between.
+  int forwards = 0, backwards = 0, stops = 0;
+  for (const interp::EventRecord& e : results().events) {
+    forwards += e.what == "mode from 0 to 1" || e.what == "mode from -1 to 1";
+    backwards += e.what == "mode from 0 to -1" || e.what == "mode from 1 to -1";
+    stops += e.what == "stuck from 0 to 1";
+  }
+  EXPECT_GE(forwards, 3);
+  EXPECT_GE(backwards, 3);
+  EXPECT_GE(stops, 3);
+  const double y = final_value("y"), w = final_value("w");
+  const double stored = kA0 * w * w / 2 + 0.5 * y * y / 2;
+  const double work = final_value("work"), viscous = final_value("viscous"), coulomb = final_value("coulomb");
+  EXPECT_GT(coulomb, 0);
+  EXPECT_GT(viscous, 0);
+  EXPECT_NEAR(work, stored + viscous + coulomb, 1e-8 * work) << work << " " << stored << " " << viscous << " "
+                                                                << coulomb;
+  // At every stored point, not only the end.
+  const interp::Results& r = results();
+  const size_t cy = static_cast<size_t>(r.column_of("y")), cw = static_cast<size_t>(r.column_of("w")),
+               cwork = static_cast<size_t>(r.column_of("work")), cv = static_cast<size_t>(r.column_of("viscous")),
+               cc = static_cast<size_t>(r.column_of("coulomb"));
+  double worst = 0;
+  for (size_t k = 0; k < r.rows(); ++k) {
+    const double e = kA0 * r.at(k, cw) * r.at(k, cw) / 2 + 0.5 * r.at(k, cy) * r.at(k, cy) / 2 + r.at(k, cv) +
+                     r.at(k, cc) - r.at(k, cwork);
+    worst = std::max(worst, std::fabs(e));
+  }
+  EXPECT_LT(worst, 1e-8 * work) << worst;
 }
 
 }  // namespace

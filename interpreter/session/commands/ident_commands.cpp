@@ -2,12 +2,17 @@
 // signals (a simulation, or imported measurements simulated into a run).
 //   ident ls dcmotor U -> Y [speed W] [filter BW] [hold H [H]] [fix P[: V] ...] [from RUN]
 // fits thesis eq. 6-1 by least squares through state-variable filters
-// (interpreter/ident), prints the estimates, keeps phi and phi_hat as a run
-// and the estimates in the session; `ident` alone shows the last ones.
+// (interpreter/ident), prints the estimates, simulates the fitted model open
+// loop against the data (Figs. 6.4-6.9), keeps phi, phi_hat and the
+// open-loop y_model as a run and the estimates in the session; `ident`
+// alone shows the last ones.
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
+#include <stdexcept>
 
+#include "interpreter/ident/dcmotor_simulation.hpp"
 #include "interpreter/ident/dcmotor_structure.hpp"
 #include "interpreter/ident/fit_results.hpp"
 #include "interpreter/ident/identification.hpp"
@@ -51,6 +56,15 @@ void print_identification(std::ostream& o, const Identification& id) {
   if (f.correlation_samples > 0)
     o << "standard errors allow for equation errors correlated over " << f.correlation_samples
       << " samples (Newey-West)\n";
+}
+
+// One line: how far the fitted model, simulated open loop, is from the data.
+void print_open_loop(std::ostream& o, const OpenLoopComparison& c, const std::string& output, const char* hold) {
+  o << "open loop (u " << hold << ", from " << output << " = " << format_number(c.y0, kSpreadDigits)
+    << ", speed " << format_number(c.w0 + 0.0, kSpreadDigits) << "): " << output << " - y_model rms "
+    << format_number(c.rms_error, kSpreadDigits) << ", max " << format_number(c.max_error, kSpreadDigits)
+    << " at t = " << format_number(c.t_max_error) << "; " << c.trajectory.switch_times.size()
+    << " changes of friction mode\n";
 }
 
 Hold hold_of(const std::string& word) {
@@ -166,6 +180,11 @@ void CommandRunner::ident() {
          "with its sample interval)",
          cmd_.verb.length());
   const size_t data_arg = run_arg.value_or(0);
+  // A fit's run holds the data's u and y beside the model's, but fitting
+  // them again would only repeat the fit of the run it came from.
+  if (r->analysis.rfind("ident ", 0) == 0)
+    fail_arg(data_arg, "run " + std::to_string(r->number) + " is a fit (" + r->analysis +
+                           "), not data; identify from the run it was fitted to");
   if (r->log_x || r->points)
     fail_arg(data_arg, "run " + std::to_string(r->number) + " (" + r->analysis +
                            ") is no time series; identify from a simulation");
@@ -225,8 +244,22 @@ void CommandRunner::ident() {
   id->speed = speed_arg ? "the sign of " + word(*speed_arg) : "the slope of " + id->output + " between samples";
   id->fit = std::move(*fit);
   print_identification(s_.out(), *id);
+  // The fitted model open loop, driven by the data's u as the fit held it.
+  const LeastSquaresFit& f = id->fit;
+  const MotorParameters estimate{f.theta(0), f.theta(1), f.theta(2), f.theta(3), f.theta(4)};
+  std::optional<OpenLoopComparison> open_loop;
+  if (const std::string problem = motor_parameters_problem(estimate); !problem.empty()) {
+    s_.out() << "open loop: not simulated: " << problem << "\n";
+  } else {
+    try {
+      open_loop = open_loop_comparison(d, estimate, holds.input);
+      print_open_loop(s_.out(), *open_loop, id->output, hold_name(holds.input));
+    } catch (const std::runtime_error& e) {
+      s_.out() << "open loop: not simulated: " << e.what() << "\n";
+    }
+  }
   model();  // a kept run is labelled with the model (there is one whenever runs are)
-  keep_response(fit_results(d.t, id->fit, reg.phi),
+  keep_response(fit_results(d.t, id->fit, reg.phi, &d, open_loop ? &*open_loop : nullptr),
                 "ident ls dcmotor " + id->input + " -> " + id->output + " of run " + std::to_string(r->number));
   id->fit_run = s_.results()->number;
   s_.set_identification(std::move(id));

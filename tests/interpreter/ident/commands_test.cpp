@@ -49,15 +49,28 @@ TEST_F(IdentCommands, KeepsTheEstimatesAndTheFitAsARun) {
   EXPECT_NE(out().find("condition number 211"), std::string::npos) << out();
   const interp::Results& r = results();
   EXPECT_EQ(r.number, 2);
-  ASSERT_EQ(r.names, (std::vector<std::string>{"phi", "phi_hat", "residual"}));
+  ASSERT_EQ(r.names,
+            (std::vector<std::string>{"phi", "phi_hat", "residual", "u", "y", "y_model", "y_error"}));
   EXPECT_EQ(r.rows(), 2049u);
-  // phi_hat = X theta, residual = phi - phi_hat, their RMS the one reported.
-  double ss = 0;
+  // phi_hat = X theta, residual = phi - phi_hat, their RMS the one reported;
+  // u and y the data's, y_error = y - y_model, the open-loop model from
+  // the data's start.
+  const interp::Results& data = *session().runs().front().results;
+  double ss = 0, es = 0;
   for (size_t k = 0; k < r.rows(); ++k) {
     EXPECT_DOUBLE_EQ(r.at(k, 2), r.at(k, 0) - r.at(k, 1));
+    EXPECT_EQ(r.at(k, 3), data.at(k, static_cast<size_t>(data.column_of("u"))));
+    EXPECT_EQ(r.at(k, 4), data.at(k, static_cast<size_t>(data.column_of("y"))));
+    EXPECT_EQ(r.at(k, 6), r.at(k, 4) - r.at(k, 5));
     ss += r.at(k, 2) * r.at(k, 2);
+    es += r.at(k, 6) * r.at(k, 6);
   }
   EXPECT_NEAR(std::sqrt(ss / r.rows()), fit().rms_residual, 1e-12);
+  EXPECT_EQ(r.at(0, 5), 0);
+  EXPECT_NE(out().find("open loop (u linear hold, from y = 0, speed 0): y - y_model rms " +
+                       interp::format_number(std::sqrt(es / r.rows()), 3)),
+            std::string::npos)
+      << out();
   ASSERT_TRUE(run("export out/fit.csv phi_hat\nplot phi phi_hat\nident")) << err();
   EXPECT_EQ(read("out/fit.csv").substr(0, 10), "t,phi_hat\n");
   EXPECT_NE(out().find("  a0         0.8002821"), std::string::npos) << out();
