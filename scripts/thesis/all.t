@@ -1,6 +1,6 @@
 " Every figure and table of the thesis that Clyde reproduces, in one run:
 " writes out/thesis/*.csv and *.svg (copied to docs/figures/ for
-" docs/reproduction.md): chapters 3, 4 and 5.
+" docs/reproduction.md): chapters 3, 4, 5 and 6.
 MACRO all
 fig3_5
 fig3_6
@@ -21,4 +21,5 @@ ch4_springs
 ch4_experiment
 ch5
 ch5_fig5_1
+ch6
 END

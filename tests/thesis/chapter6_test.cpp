@@ -1,0 +1,121 @@
+// Thesis chapter 6 end to end: scripts/thesis/ch6.t runs through the clyde
+// binary and the estimates it prints for every case are pinned (seven
+// digits, as printed), so that they cannot change silently, and checked
+// against the claims docs/reproduction.md makes: the section 6.2.3 test
+// recovers theta = [0.8 3 0.5 26 10] where the motor neither sticks long
+// nor is driven beyond its record, the amplifier beyond the recorded
+// limits takes a0 and a1 low, sticking spoils a2, and the open-loop model
+// stays near the data it was fitted to.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tests/e2e/run_process.hpp"
+
+namespace clyde::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Fit {
+  std::array<double, 5> theta{};
+  double open_loop_rms = NAN;
+};
+
+// Per case (its tag), the five-parameter fit then the fit with a2 = 0.
+struct Case {
+  Fit free, a2_fixed;
+};
+
+std::map<std::string, Case> run_chapter6(fs::path& work) {
+  work = fs::temp_directory_path() / ("clyde-ch6-" + std::to_string(getpid()));
+  fs::create_directories(work);
+  setenv("CLYDE_PATH", CLYDE_SOURCE_DIR "/scripts/thesis", 1);
+  const int rc = run_process(work, {CLYDE_BINARY, CLYDE_SOURCE_DIR "/scripts/thesis/ch6.t"}, "/dev/null",
+                             (work / "stdout.txt").string(), (work / "stderr.txt").string());
+  unsetenv("CLYDE_PATH");
+  std::ifstream in(work / "stdout.txt"), er(work / "stderr.txt");
+  std::stringstream text, errors;
+  text << in.rdbuf();
+  errors << er.rdbuf();
+  EXPECT_EQ(rc, 0) << errors.str();
+  std::map<std::string, Case> cases;
+  std::string tag = "";
+  int fit = -1;
+  std::istringstream lines(text.str());
+  const char* names[] = {"a0", "a1", "a2", "f1", "f2"};
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("case ", 0) == 0) {
+      tag = line.substr(5, line.find(':') - 5);
+      fit = -1;
+    } else if (line.rfind("measured data:", 0) == 0) {
+      tag = "import";
+      fit = -1;
+    } else if (line.rfind("ident least squares", 0) == 0) {
+      ++fit;
+    } else if (!tag.empty() && fit >= 0 && fit < 2) {
+      Fit& f = fit == 0 ? cases[tag].free : cases[tag].a2_fixed;
+      for (int j = 0; j < 5; ++j)
+        if (line.rfind(std::string("  ") + names[j] + " ", 0) == 0) f.theta[static_cast<size_t>(j)] = std::strtod(line.c_str() + 4, nullptr);
+      if (const size_t at = line.find("y_model rms "); line.rfind("open loop", 0) == 0 && at != std::string::npos)
+        f.open_loop_rms = std::strtod(line.c_str() + at + 12, nullptr);
+    }
+  }
+  return cases;
+}
+
+void expect_estimates(const Fit& f, std::array<double, 5> pinned, double rms, const std::string& what) {
+  for (size_t j = 0; j < 5; ++j) EXPECT_NEAR(f.theta[j], pinned[j], 1e-6 * std::fabs(pinned[j]) + 1e-12) << what << " " << j;
+  EXPECT_NEAR(f.open_loop_rms, rms, 5e-3 * rms) << what;
+}
+
+TEST(ThesisScripts, Chapter6EstimatesPerCase) {
+  fs::path work;
+  const std::map<std::string, Case> c = run_chapter6(work);
+  ASSERT_EQ(c.size(), 8u);
+  // Section 6.2.3's test, with the record the motor's drive.
+  expect_estimates(c.at("kp100").free, {0.8007907, 2.993462, 0.6465172, 26.38824, 9.643279}, 0.233, "kp100");
+  expect_estimates(c.at("kp200").free, {0.8005259, 3.002693, 0.5012164, 25.88057, 9.938078}, 0.0232, "kp200");
+  expect_estimates(c.at("kp300").free, {0.7999602, 2.976779, 0.5348902, 26.27422, 10.19676}, 0.0308, "kp300");
+  expect_estimates(c.at("kp100").a2_fixed, {0.7902459, 2.970357, 0, 26.72423, 10.01866}, 0.283, "kp100 a2 = 0");
+  expect_estimates(c.at("kp200").a2_fixed, {0.7953987, 3.066246, 0, 25.0433, 9.071373}, 0.0923, "kp200 a2 = 0");
+  expect_estimates(c.at("kp300").a2_fixed, {0.7946553, 3.040757, 0, 25.38988, 9.227747}, 0.0674, "kp300 a2 = 0");
+  // The amplifier beyond the recorded limits.
+  expect_estimates(c.at("amp100").free, {0.7860535, 2.802942, 0.5438509, 26.98797, 10.02943}, 0.27, "amp100");
+  expect_estimates(c.at("amp200").free, {0.7805103, 2.799678, 0.8559441, 26.24035, 10.36344}, 0.076, "amp200");
+  expect_estimates(c.at("amp300").free, {0.7721247, 2.811233, 0.5708162, 26.20688, 10.18846}, 0.111, "amp300");
+  // Sticking, and the imported noisy measurement.
+  expect_estimates(c.at("stick").free, {0.8484827, 2.533969, 5.518899, 29.43283, 12.59008}, 0.198, "stick");
+  expect_estimates(c.at("import").free, {0.8066748, 2.948005, 0.8904443, 27.11599, 10.18459}, 0.305, "import");
+
+  // What docs/reproduction.md says of them: at Kp = 200 and 300 every
+  // parameter but a2 within 2 % of the truth.
+  const std::array<double, 5> truth = {0.8, 3, 0.5, 26, 10};
+  for (const char* tag : {"kp200", "kp300"})
+    for (size_t j : {0u, 1u, 3u, 4u}) EXPECT_NEAR(c.at(tag).free.theta[j], truth[j], 0.02 * truth[j]) << tag << j;
+  // The amplifier's 4 % beyond the record: a0 2-4 % low, a1 6-7 % low, at
+  // every gain (the saturated steps are where the motor accelerates).
+  for (const char* tag : {"amp100", "amp200", "amp300"}) {
+    EXPECT_LT(c.at(tag).free.theta[0], 0.99 * truth[0]) << tag;
+    EXPECT_LT(c.at(tag).free.theta[1], 0.95 * truth[1]) << tag;
+  }
+  // Long sticking: a2 ten times too large, and fixing it at 0 helps.
+  EXPECT_GT(c.at("stick").free.theta[2], 5 * truth[2]);
+  EXPECT_LT(c.at("stick").a2_fixed.open_loop_rms, c.at("stick").free.open_loop_rms);
+  for (const char* f : {"ch6_kp100.svg", "ch6_kp300.csv", "ch6_amp300.svg", "ch6_stick.svg", "ch6_measured.csv",
+                        "ch6_import.svg"})
+    EXPECT_TRUE(fs::exists(work / "out/thesis" / f)) << f;
+  fs::remove_all(work);
+}
+
+}  // namespace
+}  // namespace clyde::test
