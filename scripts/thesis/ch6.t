@@ -5,7 +5,7 @@
 " demand here is a square wave of +-2 rad, period 2 s, over 8 s. Cases:
 " the test of section 6.2.3 (the true theta = [0.8 3 0.5 26 10]; the thesis
 " found [0.7751 2.8477 0.4992 26.0115 9.9955]) at Kp = 100, 200 and 300,
-" each also with a2 = 0; the same with the amplifier going 12.5/12 beyond
+" each also with a2 = 0, and a motor whose a2 is 0; the same with the amplifier going 12.5/12 beyond
 " the recorded limits (section 6.2.4's explanation of its f2 at Kp = 300);
 " a demand the motor sticks at for long (+-1 rad, period 4 s); and an
 " imported noisy measurement (ch6_import). Each writes
@@ -15,6 +15,8 @@ write 'section 6.2.3: the simulated loop, true theta = [0.8 3 0.5 26 10]'
 ch6_case 100 kp100 '6.4, 6.5'
 ch6_case 200 kp200 '6.6, 6.7'
 ch6_case 300 kp300 '6.8, 6.9'
+write 'section 6.2.4: a motor without the term in y (a2 = 0), as the thesis assumes its is'
+ch6_case 100 a2zero '6.4, 6.5' 2 2 1 0
 write 'section 6.2.4: the amplifier reaches 12.5 V where the record stops at 12 V'
 ch6_case 100 amp100 '6.4, 6.5' 2 2 12.5/12
 ch6_case 200 amp200 '6.6, 6.7' 2 2 12.5/12

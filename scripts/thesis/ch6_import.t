@@ -20,12 +20,13 @@ simu 0 8 0.00390625
 write 'measured data: Kp = 100, angle noise sigma =' sigma 'rad, seed' seed
 ident ls dcmotor um -> ym
 export out/thesis/ch6_import.csv u y y_model y_error
-split 2 1
+split 2 1 1
 mark
 plot y y_model
 axes h 't [s]' v 'y [rad]'
 legend
 text 'Imported noisy measurement (Kp = 100) and open-loop model'
+split 2 1 2
 plot y_error
 axes h 't [s]' v 'y - y_model [rad]'
 hcopy out/thesis/ch6_import.svg

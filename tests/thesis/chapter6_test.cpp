@@ -81,7 +81,7 @@ void expect_estimates(const Fit& f, std::array<double, 5> pinned, double rms, co
 TEST(ThesisScripts, Chapter6EstimatesPerCase) {
   fs::path work;
   const std::map<std::string, Case> c = run_chapter6(work);
-  ASSERT_EQ(c.size(), 8u);
+  ASSERT_EQ(c.size(), 9u);
   // Section 6.2.3's test, with the record the motor's drive.
   expect_estimates(c.at("kp100").free, {0.8007907, 2.993462, 0.6465172, 26.38824, 9.643279}, 0.233, "kp100");
   expect_estimates(c.at("kp200").free, {0.8005259, 3.002693, 0.5012164, 25.88057, 9.938078}, 0.0232, "kp200");
@@ -89,6 +89,9 @@ TEST(ThesisScripts, Chapter6EstimatesPerCase) {
   expect_estimates(c.at("kp100").a2_fixed, {0.7902459, 2.970357, 0, 26.72423, 10.01866}, 0.283, "kp100 a2 = 0");
   expect_estimates(c.at("kp200").a2_fixed, {0.7953987, 3.066246, 0, 25.0433, 9.071373}, 0.0923, "kp200 a2 = 0");
   expect_estimates(c.at("kp300").a2_fixed, {0.7946553, 3.040757, 0, 25.38988, 9.227747}, 0.0674, "kp300 a2 = 0");
+  // A motor whose a2 is 0, fitted free and with a2 = 0.
+  expect_estimates(c.at("a2zero").free, {0.8025439, 2.985233, 0.154925, 26.43696, 9.726994}, 0.284, "a2zero");
+  expect_estimates(c.at("a2zero").a2_fixed, {0.8000127, 2.979847, 0, 26.51538, 9.814647}, 0.299, "a2zero a2 = 0");
   // The amplifier beyond the recorded limits.
   expect_estimates(c.at("amp100").free, {0.7860535, 2.802942, 0.5438509, 26.98797, 10.02943}, 0.27, "amp100");
   expect_estimates(c.at("amp200").free, {0.7805103, 2.799678, 0.8559441, 26.24035, 10.36344}, 0.076, "amp200");
