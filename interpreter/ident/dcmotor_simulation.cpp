@@ -28,24 +28,51 @@ struct Point {
   double acceleration = 0, jerk = 0;  // w', w''
 };
 
-// One stretch in a moving mode from tau = 0, from rest or moving: the
-// drive's excess over the friction at the start, e0 = u0 - a2 y0 - F, and
-// the drive's slope fixed, so x = (y, w) obeys x' = A x + c0 + c1 tau and
-// z = (y, w, 1, tau) obeys z' = M z: z(tau) = e^{M tau} z(0), exact. The
-// excess is given rather than u0 so that a breakaway at the band's edge
-// starts with w' = 0 exactly, not a rounding error of either sign.
-class Stretch {
+// The motor's matrix exponential: within a moving mode x = (y, w) obeys
+// x' = A x + (c + sigma tau) e2 with c = (u0 - F)/a0 and sigma = slope/a0,
+// so z = (y, w, c, sigma, sigma tau) obeys z' = M z with M fixed by a0, a1
+// and a2 alone, and z(tau) = e^{M tau} z(0), exact. The exponential of the
+// last length asked for is kept: almost every stretch is a whole sample
+// interval, and sampled data have one interval length (to rounding).
+class MotorExponential {
  public:
-  Stretch(const MotorParameters& p, double y0, double w0, double excess0, double slope)
-      : p_(p), y0_(y0), excess0_(excess0), slope_(slope) {
+  using Matrix5 = Eigen::Matrix<double, 5, 5>;
+  explicit MotorExponential(const MotorParameters& p) {
     M_.setZero();
     M_(0, 1) = 1;
     M_(1, 0) = -p.a2 / p.a0;
     M_(1, 1) = -p.a1 / p.a0;
-    M_(1, 2) = (excess0 + p.a2 * y0) / p.a0;  // (u0 - F)/a0
-    M_(1, 3) = slope / p.a0;
-    M_(3, 2) = 1;
-    z0_ << y0, w0, 1, 0;
+    M_(1, 2) = 1;
+    M_(1, 4) = 1;
+    M_(4, 3) = 1;
+  }
+  const Matrix5& at(double tau) const {
+    // Sample intervals k h - (k-1) h differ by rounding; 1e-13 of an
+    // interval moves the state by far less than the data's digits.
+    if (std::abs(tau - tau_) > 1e-13 * tau) {
+      E_ = (M_ * tau).exp();
+      tau_ = tau;
+    }
+    return E_;
+  }
+
+ private:
+  Matrix5 M_;
+  mutable Matrix5 E_;
+  mutable double tau_ = -1;
+};
+
+// One stretch in a moving mode from tau = 0, from rest or moving: the
+// drive's excess over the friction at the start, e0 = u0 - a2 y0 - F, and
+// the drive's slope fixed. The excess is given rather than u0 so that a
+// breakaway at the band's edge starts with w' = 0 exactly, not a rounding
+// error of either sign.
+class Stretch {
+ public:
+  Stretch(const MotorParameters& p, const MotorExponential& whole, double y0, double w0, double excess0,
+          double slope)
+      : p_(p), whole_(whole), y0_(y0), excess0_(excess0), slope_(slope) {
+    z0_ << y0, w0, (excess0 + p.a2 * y0) / p.a0, slope / p.a0, 0;
   }
 
   Point at(double tau) const {
@@ -55,7 +82,9 @@ class Stretch {
       q.y = z0_(0);
       q.w = z0_(1);
     } else {
-      const Eigen::Vector4d z = (M_ * tau).exp() * z0_;
+      // Inside a stretch (root finding) a fresh exponential; the whole
+      // interval's is kept by `whole_`.
+      const Eigen::Matrix<double, 5, 1> z = tau == whole_length_ ? whole_.at(tau) * z0_ : exp_at(tau) * z0_;
       q.y = z(0);
       q.w = z(1);
     }
@@ -65,12 +94,19 @@ class Stretch {
     q.jerk = (slope_ - p_.a1 * q.acceleration - p_.a2 * q.w) / p_.a0;
     return q;
   }
+  void set_whole_length(double length) { whole_length_ = length; }
 
  private:
+  MotorExponential::Matrix5 exp_at(double tau) const {
+    MotorExponential scratch(p_);
+    return scratch.at(tau);
+  }
+
   MotorParameters p_;
+  const MotorExponential& whole_;
   double y0_, excess0_, slope_;
-  Eigen::Matrix4d M_;
-  Eigen::Vector4d z0_;
+  double whole_length_ = -1;
+  Eigen::Matrix<double, 5, 1> z0_;
 };
 
 int sign(double v) { return (v > 0) - (v < 0); }
@@ -162,6 +198,7 @@ MotorTrajectory simulate_dcmotor(const MotorParameters& p, const std::vector<dou
   out.y.reserve(n);
   out.w.reserve(n);
   out.mode.reserve(n);
+  const MotorExponential exponential(p);
   double y = y0, w = w0;
   int mode = sign(w);
   auto drive = [&](double uu) { return uu - p.a2 * y; };
@@ -210,7 +247,8 @@ MotorTrajectory simulate_dcmotor(const MotorParameters& p, const std::vector<dou
       const double friction = mode == kForwards ? p.f1 : -p.f2;
       const double excess =
           w == 0 && mode_at_rest(p, drive(u_now), slope) != mode ? 0 : drive(u_now) - friction;
-      const Stretch s(p, y, w, excess, slope);
+      Stretch s(p, exponential, y, w, excess, slope);
+      s.set_whole_length(h - tau);
       const std::optional<Point> stop = first_stop(s, p, mode, h - tau);
       if (!stop) {
         const Point end = s.at(h - tau);

@@ -2,11 +2,15 @@
 // the whole fit (four filter passes, the QR, the condition number and the
 // Newey-West standard errors) against its baseline, Eigen's
 // column-pivoting QR solve of the same N x 5 regression alone, measured in
-// the same run. The target: 2048 samples in under 1 ms.
+// the same run. The target: 2048 samples in under 1 ms. Then the
+// open-loop comparison that follows the fit: the motor simulated exactly
+// over the same samples (a matrix exponential an interval, its stops and
+// reversals located).
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Dense>
 
+#include "interpreter/ident/dcmotor_simulation.hpp"
 #include "interpreter/ident/dcmotor_structure.hpp"
 #include "interpreter/ident/least_squares.hpp"
 #include "tests/interpreter/ident/motor_data.hpp"
@@ -40,8 +44,18 @@ void BM_QrSolveAlone(benchmark::State& state) {
   }
 }
 
+void BM_OpenLoopSimulation(benchmark::State& state) {
+  const interp::MotorData d = data(static_cast<int>(state.range(0)));
+  const interp::MotorParameters p{0.8, 3, 0.5, 26, 10};
+  for (auto _ : state) {
+    auto m = interp::simulate_dcmotor(p, d.t, d.u, interp::Hold::Zero, d.y[0], d.speed[0]);
+    benchmark::DoNotOptimize(m);
+  }
+}
+
 BENCHMARK(BM_IdentLeastSquares)->Arg(2048)->Arg(8192)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_QrSolveAlone)->Arg(2048)->Arg(8192)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_OpenLoopSimulation)->Arg(2048)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
