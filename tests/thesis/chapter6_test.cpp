@@ -81,7 +81,7 @@ void expect_estimates(const Fit& f, std::array<double, 5> pinned, double rms, co
 TEST(ThesisScripts, Chapter6EstimatesPerCase) {
   fs::path work;
   const std::map<std::string, Case> c = run_chapter6(work);
-  ASSERT_EQ(c.size(), 9u);
+  ASSERT_EQ(c.size(), 10u);
   // Section 6.2.3's test, with the record the motor's drive.
   expect_estimates(c.at("kp100").free, {0.8007907, 2.993462, 0.6465172, 26.38824, 9.643279}, 0.233, "kp100");
   expect_estimates(c.at("kp200").free, {0.8005259, 3.002693, 0.5012164, 25.88057, 9.938078}, 0.0232, "kp200");
@@ -96,6 +96,11 @@ TEST(ThesisScripts, Chapter6EstimatesPerCase) {
   expect_estimates(c.at("amp100").free, {0.7860535, 2.802942, 0.5438509, 26.98797, 10.02943}, 0.27, "amp100");
   expect_estimates(c.at("amp200").free, {0.7805103, 2.799678, 0.8559441, 26.24035, 10.36344}, 0.076, "amp200");
   expect_estimates(c.at("amp300").free, {0.7721247, 2.811233, 0.5708162, 26.20688, 10.18846}, 0.111, "amp300");
+  // The amplifier's offset in the drive only: f1 up and f2 down by about
+  // 8.36 (the offset in units of u).
+  expect_estimates(c.at("offset").free, {0.8179014, 3.105129, 1.504966, 33.62982, -1.156418}, 0.385, "offset");
+  EXPECT_NEAR(c.at("offset").free.theta[3] - c.at("kp100").free.theta[3], 8.36, 1.5);
+  EXPECT_NEAR(c.at("kp100").free.theta[4] - c.at("offset").free.theta[4], 8.36, 3);
   // Sticking, and the imported noisy measurement.
   expect_estimates(c.at("stick").free, {0.8484827, 2.533969, 5.518899, 29.43283, 12.59008}, 0.198, "stick");
   expect_estimates(c.at("import").free, {0.8066748, 2.948005, 0.8904443, 27.11599, 10.18459}, 0.305, "import");
