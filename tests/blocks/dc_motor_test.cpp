@@ -178,7 +178,9 @@ END
   const double work = final_value("work"), viscous = final_value("viscous"), coulomb = final_value("coulomb");
   EXPECT_GT(coulomb, 0);
   EXPECT_GT(viscous, 0);
-  EXPECT_NEAR(work, stored + viscous + coulomb, 1e-8 * work) << work << " " << stored << " " << viscous << " "
+  // Measured: 651.07 = 32.21 + 307.60 + 311.26 (stored, viscous, Coulomb)
+  // to 2.5e-14 relative.
+  EXPECT_NEAR(work, stored + viscous + coulomb, 1e-10 * work) << work << " " << stored << " " << viscous << " "
                                                                 << coulomb;
   // At every stored point, not only the end.
   const interp::Results& r = results();
@@ -191,7 +193,7 @@ END
                      r.at(k, cc) - r.at(k, cwork);
     worst = std::max(worst, std::fabs(e));
   }
-  EXPECT_LT(worst, 1e-8 * work) << worst;
+  EXPECT_LT(worst, 1e-10 * work) << worst;
 }
 
 }  // namespace
