@@ -1,5 +1,6 @@
 #include "interpreter/ident/dcmotor_simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -235,7 +236,7 @@ MotorTrajectory simulate_dcmotor(const MotorParameters& p, const std::vector<dou
         const double edge = slope > 0 ? p.f1 : -p.f2;
         const double at = slope != 0 ? tau + (edge - d) / slope : INFINITY;
         if (!(at < h)) break;
-        tau = at;
+        tau = std::max(tau, at);  // a drive at the edge to rounding breaks away now
         // Breaking away at the band's edge: the stretch starts with the
         // drive exactly there (w' = 0, w'' = slope/a0 of the right sign).
         set_mode(slope > 0 ? kForwards : kBackwards, t[k] + tau);
