@@ -116,5 +116,18 @@ TEST_F(IdentCommands, AFailureChangesNothing) {
   EXPECT_EQ(session().runs().size(), runs);
 }
 
+// Estimates that are no motor are fitted and kept, but not simulated: the
+// line says why, and the run has no open-loop columns.
+TEST_F(IdentCommands, EstimatesThatAreNoMotorAreNotSimulatedOpenLoop) {
+  ASSERT_TRUE(run("syst motordata\nstore u y w\nsimu 0 8 0.00390625\n"
+                  "ident ls dcmotor u -> y speed w hold linear fix a0: -1")) << err();
+  EXPECT_NE(out().find("open loop: not simulated: a0 = -1 is no inertia (a0 > 0 is needed)\n"), std::string::npos)
+      << out();
+  EXPECT_EQ(results().names, (std::vector<std::string>{"phi", "phi_hat", "residual"}));
+  // A fit's run is no data for another fit.
+  EXPECT_FALSE(run("ident ls dcmotor u -> y from 2"));
+  EXPECT_NE(err().find("run 2 is a fit (ident ls dcmotor u -> y of run 1), not data"), std::string::npos) << err();
+}
+
 }  // namespace
 }  // namespace clyde::test
