@@ -104,6 +104,8 @@ TEST(ThesisScripts, Chapter6EstimatesPerCase) {
   // Sticking, and the imported noisy measurement.
   expect_estimates(c.at("stick").free, {0.8484827, 2.533969, 5.518899, 29.43283, 12.59008}, 0.198, "stick");
   expect_estimates(c.at("import").free, {0.8066748, 2.948005, 0.8904443, 27.11599, 10.18459}, 0.305, "import");
+  expect_estimates(c.at("stick").a2_fixed, {0.7785812, 2.785702, 0, 27.23997, 10.83629}, 0.0887, "stick a2 = 0");
+  expect_estimates(c.at("import").a2_fixed, {0.7923277, 2.930684, 0, 27.4015, 10.47217}, 0.455, "import a2 = 0");
 
   // What docs/reproduction.md says of them: at Kp = 200 and 300 every
   // parameter but a2 within 2 % of the truth.
