@@ -56,7 +56,7 @@ clyde_room(clyde_analysis ${I}/analysis
 # by column-pivoting QR, the model structures (the DC motor of thesis ch. 6).
 clyde_room(clyde_ident ${I}/ident
            SOURCES ident/state_variable_filter.cpp ident/least_squares.cpp
-                   ident/dcmotor_structure.cpp ident/fit_results.cpp
+                   ident/dcmotor_structure.cpp ident/fit_results.cpp ident/output_error.cpp
            PUBLIC clyde_run Eigen3::Eigen PRIVATE clyde_analysis clyde_text)
 
 # The operating system: child processes, temporary files.
@@ -81,6 +81,7 @@ clyde_room(clyde_session ${I}/session
                    session/commands/result_commands.cpp session/commands/plot_commands.cpp
                    session/commands/macro_commands.cpp session/commands/help_commands.cpp
                    session/commands/analysis_commands.cpp session/commands/ident_commands.cpp
+                   session/commands/ident_oe_commands.cpp
                    session/commands/dyngen_commands.cpp
                    session/help_text.cpp session/progress_bar.cpp
                    ${CMAKE_CURRENT_BINARY_DIR}/help_text_data.cpp

@@ -109,6 +109,11 @@ if(CLYDE_BENCH)
   target_link_libraries(ident_bench PRIVATE clyde_ident clyde_test_tree benchmark::benchmark)
   add_test(NAME bench.ident COMMAND ident_bench --benchmark_min_time=0.01)
   set_tests_properties(bench.ident PROPERTIES LABELS bench)
+  # ident oe's fit of the motor's five parameters on 8 s of 256 Hz data.
+  add_executable(ident_oe_bench bench/ident_oe_bench.cpp)
+  target_link_libraries(ident_oe_bench PRIVATE clyde_session clyde_ident clyde_blocks benchmark::benchmark)
+  add_test(NAME bench.ident_oe COMMAND ident_oe_bench --benchmark_min_time=0.01)
+  set_tests_properties(bench.ident_oe PROPERTIES LABELS bench)
   # The exact beam's Bode, poles and zeros (blocks/beam).
   add_executable(beam_exact_bench bench/beam_exact_bench.cpp)
   target_link_libraries(beam_exact_bench PRIVATE clyde_blocks_beam benchmark::benchmark)

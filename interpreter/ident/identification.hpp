@@ -20,6 +20,12 @@ struct Identification {
   std::string speed;           // how the friction's direction was found
   LeastSquaresFit fit;
   int fit_run = 0;             // the run holding phi and phi_hat
+  // An output-error fit's (method "output error"; its fit holds the
+  // estimates, standard errors, rms error and condition number): where it
+  // started, how it converged and how its Jacobian was had.
+  Eigen::VectorXd start;
+  double start_rms_error = 0;
+  std::string how, jacobian;
 };
 
 }  // namespace clyde::interp

@@ -54,6 +54,8 @@ class CommandRunner {
   void impulse();
   // commands/ident_commands.cpp
   void ident();
+  // commands/ident_oe_commands.cpp: `ident oe ...`, and `ident` after one
+  void ident_oe();
   // commands/plot_commands.cpp
   void plot();
   void show();

@@ -60,6 +60,9 @@ Hold hold_of(const std::string& word) {
 }  // namespace
 
 void CommandRunner::ident() {
+  if (cmd_.args.empty() ? s_.identification() && s_.identification()->method == "output error"
+                        : cmd_.args[0].kind == ast::CommandArg::Kind::Word && ast::lower(word(0)) == "oe")
+    return ident_oe();
   if (cmd_.args.empty()) {
     if (!s_.identification()) fail(cmd_.offset, "no identification yet (usage: ident ls dcmotor U -> Y ...)",
                                    cmd_.verb.length());
