@@ -54,19 +54,29 @@ class Fitter {
     double lambda = 1e-3;  // relative to the scaled J^T J, whose diagonal is 1
     double nu = 2;
     std::string converged;
+    // Whether J is by differences at x (or one accepted, converging step
+    // before it); after Broyden's updates it is not, and a decision that
+    // needs it (a rejected step, convergence) has it evaluated again.
+    bool fresh = true;
+    auto refresh = [&] {
+      if (!jacobian(x, r, J)) return false;
+      D = D.cwiseMax(J.colwise().norm().transpose());
+      fresh = true;
+      return true;
+    };
     for (;;) {
       const double rss = r.squaredNorm();
       // The cosine test: r orthogonal to every column of J.
-      if (rss == 0) {
-        converged = "zero residual";
-        break;
-      }
       const Eigen::VectorXd g = J.transpose() * r;
       double cosine = 0;
       for (Eigen::Index j = 0; j < n; ++j)
         cosine = std::max(cosine, std::abs(g(j)) / (J.col(j).norm() * std::sqrt(rss)));
-      if (cosine <= pr_.g_tolerance) {
-        converged = "the residual orthogonal to the Jacobian";
+      if (rss == 0 || cosine <= pr_.g_tolerance) {
+        if (!fresh) {
+          if (!refresh()) return std::nullopt;
+          continue;
+        }
+        converged = rss == 0 ? "zero residual" : "the residual orthogonal to the Jacobian";
         break;
       }
       if (iterations_ >= pr_.max_iterations)
@@ -85,6 +95,7 @@ class Fitter {
         const Eigen::MatrixXd Rinv = R.triangularView<Eigen::Upper>().solve(Eigen::MatrixXd::Identity(n, n));
         se = (rss / static_cast<double>(N - n) * Rinv.rowwise().squaredNorm().array()).sqrt().matrix();
       }
+      bool refreshed = false;
       for (;;) {
         Eigen::MatrixXd A(2 * n, n);
         A.topRows(n) = R;
@@ -104,13 +115,25 @@ class Fitter {
           lambda *= std::max(1.0 / 3, 1 - std::pow(2 * rho - 1, 3));  // Nielsen's update
           nu = 2;
           x = x_new;
-          r = r_new;
+          r.swap(r_new);
           ++iterations_;
           if ((dx.array().abs() <= pr_.se_tolerance * se.array()).all())
             converged = "a step below " + format_number(pr_.se_tolerance) + " of every standard error";
           else if (step <= pr_.x_tolerance * size) converged = "a step below " + format_number(pr_.x_tolerance) + " relative";
           else if (rss - rss_new <= pr_.f_tolerance * rss && predicted <= pr_.f_tolerance * rss)
             converged = "a reduction of the sum of squares below " + format_number(pr_.f_tolerance) + " relative";
+          if (converged.empty() && pr_.broyden) {
+            // Broyden's rank-one update: J dx = r_new - r from now on.
+            J += ((r - r_new) - J * dx) * dx.transpose() / dx.squaredNorm();
+            D = D.cwiseMax(J.colwise().norm().transpose());
+            fresh = false;
+          }
+          break;
+        }
+        // A rejection by an updated Jacobian may be the update's fault: the
+        // same step again with the differences at x.
+        if (!fresh) {
+          refreshed = true;
           break;
         }
         // Rejected (worse, or the trial could not be evaluated: outside a
@@ -128,11 +151,13 @@ class Fitter {
         nu *= 2;
         if (!std::isfinite(lambda)) return failed("no step reduces the sum of squares");
       }
-      // Converged: the last Jacobian stays, computed one step (a tiny one,
-      // or none) before x, for the standard errors.
-      if (!converged.empty()) break;
-      if (!jacobian(x, r, J)) return std::nullopt;
-      D = D.cwiseMax(J.colwise().norm().transpose());
+      // Converged: the last Jacobian by differences stays, computed one
+      // step (a tiny one, or none) before x, for the standard errors.
+      if (!converged.empty() && fresh) break;
+      if (!converged.empty() || refreshed || !pr_.broyden) {
+        converged.clear();
+        if (!refresh()) return std::nullopt;
+      }
     }
 
     OutputErrorFit f;

@@ -32,6 +32,11 @@ struct OutputErrorProblem {
   // balances that noise against the central difference's O(h^2) error.
   double relative_step = 1e-3;
   int max_iterations = 100;
+  // After an accepted step, update J by Broyden's rank-one formula instead
+  // of differencing again (2 evaluations a free parameter saved a step);
+  // the differences are taken again before a rejection or a convergence is
+  // decided, so the standard errors always come from them.
+  bool broyden = true;
   // Converged when a step (accepted or not) moves every parameter by at
   // most se_tolerance of its standard error (a change no data could tell), or changes the scaled parameters by at most
   // x_tolerance relative, or the sum of squares by at most f_tolerance

@@ -50,11 +50,33 @@ TEST(OutputError, RecoversKnownParametersFromExactData) {
   EXPECT_GT(fit->start_rms_error, 0.1);
   EXPECT_EQ(fit->samples, 301);
   EXPECT_EQ(fit->free_parameters, 3);
-  // Each iteration: a Jacobian (2 evaluations a free parameter) and at
-  // least one trial.
-  EXPECT_GE(fit->evaluations, 1 + fit->iterations * 7);
+  // The start, a Jacobian (2 evaluations a free parameter), a trial at least.
+  EXPECT_GE(fit->evaluations, 1 + 7);
   EXPECT_GT(fit->condition, 1);
   EXPECT_FALSE(fit->converged.empty());
+}
+
+// Broyden's updates between differenced Jacobians save evaluations and
+// reach the same point, with the same standard errors (both from
+// differences at the end).
+TEST(OutputError, BroydenUpdatesReachTheSamePointCheaper) {
+  const Eigen::Vector3d truth(2, 0.7, -0.5);
+  Eigen::VectorXd data = decay(truth, 301);
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0, 0.02);
+  for (Eigen::Index k = 0; k < data.size(); ++k) data(k) += noise(rng);
+  OutputErrorProblem pr = decay_problem(data, Eigen::Vector3d(1, 2, 0));
+  std::string why;
+  auto updated = interp::fit_output_error(pr, why);
+  ASSERT_TRUE(updated) << why;
+  pr.broyden = false;
+  auto differenced = interp::fit_output_error(pr, why);
+  ASSERT_TRUE(differenced) << why;
+  for (int j = 0; j < 3; ++j) {
+    EXPECT_NEAR(updated->theta(j), differenced->theta(j), 0.01 * differenced->standard_error(j)) << j;
+    EXPECT_NEAR(updated->standard_error(j), differenced->standard_error(j), 1e-3 * differenced->standard_error(j));
+  }
+  EXPECT_LT(updated->evaluations, differenced->evaluations);
 }
 
 TEST(OutputError, HoldsFixedParameters) {
