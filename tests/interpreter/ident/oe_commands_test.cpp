@@ -102,6 +102,54 @@ TEST_F(IdentOe, IntervalsHoldTheTruthAsOftenAsTheySay) {
   EXPECT_LE(inside_tau, 99);
 }
 
+// The motor itself, through its sticking and the saturated drive: 50
+// seeded record sets with white noise of 0.01 rad on the angle, each
+// fitted from its own least-squares estimates. The reported standard errors
+// against the estimates' actual spread: their RMS error about the truth
+// within 30 % of the mean standard error (3 standard deviations of that
+// ratio's estimate from 50 sets), and the 95 % intervals holding the truth
+// in at least 90 % of the sets. (Measured: 49, 49, 50, 49, 49 of 50, and
+// RMS errors 0.84 to 0.95 of the standard errors; 50 of 50 happens with a
+// probability of 0.077 at a true 95 %, so no upper bound is asserted here:
+// the lag's 100 sets above pin both sides.)
+TEST_F(IdentOe, MotorIntervalsHoldTheTruthAsOftenAsTheySay) {
+  ASSERT_TRUE(run("syst m=dcmotor c=dsc1 sq=square servo\npar amplitude[sq]: 2\npar period[sq]: 4\n"
+                  "store u[c] y[m]\nsimu 0 8 0.00390625\nexport out/drive.csv u[c]\n")) << err();
+  const interp::Results clean = results();
+  const int y = clean.column_of("y[m]");
+  ASSERT_GE(y, 0);
+  ASSERT_TRUE(run("syst m=dcmotor d=table(out/drive.csv) replay")) << err();
+  const double truth[] = {0.8, 3, 0.5, 26, 10};
+  std::mt19937 rng(61);
+  std::normal_distribution<double> noise(0, 0.01);
+  const int sets = 50;
+  int inside[5] = {0, 0, 0, 0, 0};
+  double sum_se[5] = {0, 0, 0, 0, 0}, sum_sq[5] = {0, 0, 0, 0, 0};
+  for (int s = 0; s < sets; ++s) {
+    interp::Results noisy = clean;
+    for (size_t k = 0; k < noisy.rows(); ++k) noisy.data[k * noisy.columns() + static_cast<size_t>(y)] += noise(rng);
+    const int data = session().keep(std::move(noisy))->number;
+    const std::string from = " from " + std::to_string(data);
+    ASSERT_TRUE(run("ident ls dcmotor u -> y[m]" + from + "\nident oe a0 a1 a2 f1 f2 -> y[m]" + from +
+                    " start ls")) << err();
+    for (int j = 0; j < 5; ++j) {
+      inside[j] += std::abs(fit().theta(j) - truth[j]) <= 1.96 * fit().standard_error(j);
+      sum_se[j] += fit().standard_error(j);
+      sum_sq[j] += std::pow(fit().theta(j) - truth[j], 2);
+    }
+  }
+  for (int j = 0; j < 5; ++j)
+    std::printf("%d: rms error %.3g, mean standard error %.3g\n", j, std::sqrt(sum_sq[j] / sets), sum_se[j] / sets);
+  std::printf("95 %% intervals holding the truth: a0 %d, a1 %d, a2 %d, f1 %d, f2 %d of %d\n", inside[0],
+              inside[1], inside[2], inside[3], inside[4], sets);
+  for (int j = 0; j < 5; ++j) {
+    EXPECT_GE(inside[j], 45) << j;
+    const double ratio = std::sqrt(sum_sq[j] / sets) / (sum_se[j] / sets);
+    EXPECT_GT(ratio, 0.7) << j;
+    EXPECT_LT(ratio, 1.3) << j;
+  }
+}
+
 TEST_F(IdentOe, ParametersNotNamedStayAtTheirSettings) {
   std::mt19937 rng(3);
   lag_data(0, rng);
