@@ -81,6 +81,7 @@ if(CLYDE_BENCH)
   # dyngen's generation time and expression size, NE against LE, 2..6 links.
   add_executable(dyngen_bench bench/dyngen_bench.cpp)
   target_link_libraries(dyngen_bench PRIVATE clyde_blocks_dyngen benchmark::benchmark)
+  target_compile_definitions(dyngen_bench PRIVATE CLYDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_executable(arm_bench bench/arm_bench.cpp blocks/support/random_chain.cpp)
   target_link_libraries(arm_bench PRIVATE clyde_blocks_arm clyde_test_tree benchmark::benchmark)
   add_test(NAME bench.arm COMMAND arm_bench --benchmark_min_time=0.01)

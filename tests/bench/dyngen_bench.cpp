@@ -1,11 +1,13 @@
 // Generation time and expression size of dyngen's derivations (issue 12):
 // Newton-Euler against Lagrange-Euler on the same arms, 2 to 6 links, every
 // entry of the table a name (twists alternating pi/2 and 0, the last joint
-// prismatic from three links on). Counters: ops, the operation count of
-// all entries of M and Q in the multiple-angle form as written.
+// prismatic from three links on), and the PUMA 560 of
+// tests/blocks/arms/puma560.dh (numbers). Counters: ops, the operation
+// count of all entries of M and Q in the multiple-angle form as written.
 #include <benchmark/benchmark.h>
 
 #include <sstream>
+#include <string>
 
 #include "blocks/arm/symbolic/derive.hpp"
 #include "blocks/arm/symbolic/symbolic_table.hpp"
@@ -27,9 +29,8 @@ std::string table(int n) {
   return t.str();
 }
 
-void generate(benchmark::State& state, Method method) {
-  const int n = static_cast<int>(state.range(0));
-  const SymChain chain = parse_sym_table(table(n), "bench").chain;
+void generate(benchmark::State& state, const SymChain& chain, Method method) {
+  const int n = chain.joints();
   int ops = 0;
   for (auto _ : state) {
     const Dynamics d = derive(chain, method);
@@ -40,11 +41,22 @@ void generate(benchmark::State& state, Method method) {
   state.counters["ops"] = ops;
 }
 
-void NewtonEuler(benchmark::State& s) { generate(s, Method::NewtonEuler); }
-void LagrangeEuler(benchmark::State& s) { generate(s, Method::LagrangeEuler); }
+SymChain named(int n) { return parse_sym_table(table(n), "bench").chain; }
+SymChain puma() {
+  return read_sym_table(std::string(CLYDE_SOURCE_DIR) + "/tests/blocks/arms/puma560.dh").chain;
+}
+
+void NewtonEuler(benchmark::State& s) { generate(s, named(static_cast<int>(s.range(0))), Method::NewtonEuler); }
+void LagrangeEuler(benchmark::State& s) {
+  generate(s, named(static_cast<int>(s.range(0))), Method::LagrangeEuler);
+}
+void Puma560NewtonEuler(benchmark::State& s) { generate(s, puma(), Method::NewtonEuler); }
+void Puma560LagrangeEuler(benchmark::State& s) { generate(s, puma(), Method::LagrangeEuler); }
 
 BENCHMARK(NewtonEuler)->DenseRange(2, 6)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(LagrangeEuler)->DenseRange(2, 6)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(Puma560NewtonEuler)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(Puma560LagrangeEuler)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 

@@ -200,9 +200,10 @@ double at(const ex& e, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, int 
   return to_double(e.subs(m));
 }
 
-void expect_matches_rnea(int n, Method method, std::mt19937_64& rng) {
-  const Chain chain = random_arm(n, rng);
-  const Dynamics d = derive(to_symbolic(chain), method);
+// The entries of d against the arm block's CRBA and RNEA on `chain`, at
+// three random states, to 1e-12 of the largest entry.
+void expect_matches_rnea(const Chain& chain, const Dynamics& d, std::mt19937_64& rng) {
+  const int n = chain.joints();
   Workspace ws(chain);
   for (int trial = 0; trial < 3; ++trial) {
     const test::RandomState st = test::random_state(chain, rng);
@@ -221,6 +222,11 @@ void expect_matches_rnea(int n, Method method, std::mt19937_64& rng) {
   }
 }
 
+void expect_matches_rnea(int n, Method method, std::mt19937_64& rng) {
+  const Chain chain = random_arm(n, rng);
+  expect_matches_rnea(chain, derive(to_symbolic(chain), method), rng);
+}
+
 TEST(Dyngen, NewtonEulerMatchesRneaAndCrbaUpToSixLinksWithPrismaticJoints) {
   std::mt19937_64 rng(12);
   for (int n = 1; n <= 6; ++n) expect_matches_rnea(n, Method::NewtonEuler, rng);
@@ -229,6 +235,52 @@ TEST(Dyngen, NewtonEulerMatchesRneaAndCrbaUpToSixLinksWithPrismaticJoints) {
 TEST(Dyngen, LagrangeEulerMatchesRneaAndCrbaUpToSixLinks) {
   std::mt19937_64 rng(21);
   for (int n = 1; n <= 6; ++n) expect_matches_rnea(n, Method::LagrangeEuler, rng);
+}
+
+// The numeric chain of a table without symbols, not checked as the arm
+// block's reader checks it (its inertias need not be a rigid body's).
+Chain to_numeric(const SymChain& s) {
+  Chain c;
+  for (const SymLink& k : s.links) {
+    Link l;
+    l.joint = k.prismatic ? Link::Joint::Prismatic : Link::Joint::Revolute;
+    l.a = to_double(k.a);
+    l.alpha = to_double(k.alpha);
+    l.d = to_double(k.d);
+    l.theta = to_double(k.theta);
+    l.mass = to_double(k.mass);
+    for (int i = 0; i < 3; ++i) {
+      l.com[i] = to_double(k.com[static_cast<std::size_t>(i)]);
+      for (int j = 0; j < 3; ++j)
+        l.inertia(i, j) = to_double(k.inertia[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)]);
+    }
+    l.friction = to_double(k.friction);
+    l.damper = to_double(k.damper);
+    l.spring = to_double(k.spring);
+    l.rest = to_double(k.rest);
+    c.links.push_back(l);
+  }
+  for (int i = 0; i < 3; ++i) {
+    c.gravity[i] = to_double(s.gravity[static_cast<std::size_t>(i)]);
+    c.end_point[i] = to_double(s.end_point[static_cast<std::size_t>(i)]);
+  }
+  c.end_mass = to_double(s.end_mass);
+  return c;
+}
+
+// The PUMA 560 (Corke's data, tests/blocks/arms/puma560.dh): exact
+// decimals in the derivation (0.4318 is 4318/10000), doubles in the RNEA.
+// The arm block's reader refuses the table: link 3's published principal
+// moments 0.066, 0.086, 0.0125 break the triangle inequality (no rigid
+// body has them); the RNEA computes with them all the same.
+TEST(Dyngen, Puma560MatchesRneaAndCrba) {
+  const SymTable t = read_sym_table(std::string(CLYDE_SOURCE_DIR) + "/tests/blocks/arms/puma560.dh");
+  ASSERT_TRUE(t.ok()) << t.errors[0];
+  const Chain chain = to_numeric(t.chain);
+  ASSERT_EQ(chain.joints(), 6);
+  std::mt19937_64 rng(560);
+  for (Method method : {Method::NewtonEuler, Method::LagrangeEuler})
+    expect_matches_rnea(chain, derive(t.chain, method), rng);
 }
 
 }  // namespace

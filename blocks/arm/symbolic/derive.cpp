@@ -12,6 +12,8 @@ namespace {
 ex xp(const ex& e) { return e.expand(); }
 
 Vec3 xp(const Vec3& v) { return {xp(v[0]), xp(v[1]), xp(v[2])}; }
+// reduce_trig of each component (sin^2 q_i -> 1 - cos^2 q_i).
+Vec3 reduce(const Vec3& v, int n) { return {reduce_trig(v[0], n), reduce_trig(v[1], n), reduce_trig(v[2], n)}; }
 Vec3 add(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
 Vec3 scale(const ex& k, const Vec3& a) { return {k * a[0], k * a[1], k * a[2]}; }
 Vec3 cross(const Vec3& a, const Vec3& b) {
@@ -98,10 +100,16 @@ Dynamics newton_euler(const SymChain& ch) {
       vd1 = xp(add(add(mul_t(j.rot, add(scale(js.qdd, z), vd)), cross(wd1, j.p_star)),
                        add(scale(2 * js.qd, cross(w1, axis)), cross(w1, cross(w1, j.p_star)))));  // 2-6
     }
+    // sin^2 q_i -> 1 - cos^2 q_i at every link: the rotations make
+    // c_i^2 + s_i^2 pairs that would otherwise grow through the later links
+    // (five links: 2.1 s to 0.4 s).
+    w1 = reduce(w1, n);
+    wd1 = reduce(wd1, n);
+    vd1 = reduce(vd1, n);
     const Vec3 ac = xp(add(add(cross(wd1, l.com), cross(w1, cross(w1, l.com))), vd1));  // 2-7
-    F[static_cast<std::size_t>(i)] = xp(scale(l.mass, ac));                              // 2-8
+    F[static_cast<std::size_t>(i)] = reduce(scale(l.mass, ac), n);                              // 2-8
     N[static_cast<std::size_t>(i)] =
-        xp(add(mul(l.inertia, wd1), cross(w1, mul(l.inertia, w1))));  // 2-9
+        reduce(add(mul(l.inertia, wd1), cross(w1, mul(l.inertia, w1))), n);  // 2-9
     w = w1;
     wd = wd1;
     vd = vd1;
@@ -132,8 +140,8 @@ Dynamics newton_euler(const SymChain& ch) {
       f1 = add(f1, rf);                                                      // 2-10
       n1 = add(n1, add(mul(next.rot, nm), cross(j.p_star, rf)));             // 2-11
     }
-    f = xp(f1);
-    nm = xp(n1);
+    f = reduce(f1, n);
+    nm = reduce(n1, n);
     tau[u] = xp(dot(l.prismatic ? f : nm, j.axis) + joint_terms(l, i + 1));  // 2-12, 2-13
   }
   out.m.resize(static_cast<std::size_t>(n * n));
@@ -166,6 +174,8 @@ Dynamics lagrange_euler(const SymChain& ch) {
       w = xp(mul_t(j.rot, w));
       v = xp(add(mul_t(j.rot, add(v, scale(js.qd, z))), cross(w, j.p_star)));
     }
+    w = reduce(w, n);
+    v = reduce(v, n);
     r0 = mul(r0, j.rot);
     o = xp(add(o, mul(r0, j.p_star)));
     const Vec3 vc = xp(add(v, cross(w, l.com)));

@@ -7,6 +7,7 @@
 #include <numeric>
 #include <sstream>
 
+#include "blocks/arm/symbolic/coefficient_factor.hpp"
 #include "blocks/arm/symbolic/symbolic_table.hpp"
 
 namespace clyde::blocks::arm::symbolic {
@@ -45,31 +46,12 @@ void split(const ex& term, int n, std::vector<int>& k, ex& rest) {
 
 std::string text_of(const ex& e, Style style);
 
-// The shorter of the expanded coefficient and its factorisation.
-ex shortest(const ex& e) {
-  if (e.nops() > 80) return e;  // factoring a long sum costs more than it saves
-  // factor() may leave a factor partly grouped ((4*m3+m2)*l2^2+...) or
-  // not, from run to run; its irreducible factors expanded, their integer
-  // content pulled out, are unique (the printer fixes their signs).
-  const ex raw = GiNaC::factor(e);
-  ex f = 1;
-  auto one = [&](const ex& x) {
-    if (GiNaC::is_a<GiNaC::power>(x) && GiNaC::is_a<GiNaC::add>(x.op(0).expand())) {
-      const ex b = x.op(0).expand();
-      const GiNaC::numeric c = b.integer_content();
-      f *= GiNaC::pow(c, x.op(1)) * GiNaC::pow((b / c).expand(), x.op(1));
-    } else if (GiNaC::is_a<GiNaC::add>(x)) {
-      const ex b = x.expand();
-      const GiNaC::numeric c = b.integer_content();
-      f *= c * (b / c).expand();
-    } else {
-      f *= x;
-    }
-  };
-  if (GiNaC::is_a<GiNaC::mul>(raw))
-    for (std::size_t i = 0; i < raw.nops(); ++i) one(raw.op(i));
-  else
-    one(raw);
+// The shorter of the expanded coefficient and its factorisation
+// (coefficient_factor.hpp: the contents and the parameters-times-rates
+// split, canonical because each factor is primitive and the printer fixes
+// the factors' signs).
+ex shortest(const ex& e, int joints) {
+  const ex f = factor_coefficient(e, joints);
   return text_of(f, Style::Clyde).size() < text_of(e, Style::Clyde).size() ? f : e;
 }
 
@@ -157,8 +139,16 @@ class Printer {
     std::vector<std::pair<bool, std::string>> out;
     for (std::size_t i = 0; i < e.nops(); ++i) {
       const ex t = e.op(i);
-      const bool neg = negative(t);
-      out.emplace_back(neg, text(neg ? ex(-t) : t));
+      bool neg = negative(t);
+      std::string magnitude = text(neg ? ex(-t) : t);
+      // A product whose sign is inside a factor ((2*a-b)*c printed as
+      // -(b-2*a)*c) is negative all the same: which factor carries the
+      // sign depends on GiNaC's run-dependent order, the text must not.
+      if (!magnitude.empty() && magnitude[0] == '-') {
+        neg = !neg;
+        magnitude.erase(0, 1);
+      }
+      out.emplace_back(neg, std::move(magnitude));
     }
     std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) {
       return std::make_pair(a.second.size(), a.second) > std::make_pair(b.second.size(), b.second);
@@ -337,7 +327,7 @@ CompactForm compact(const ex& e, int n) {
   }
   out.den = den;
   for (TrigTerm& t : raw) {
-    t.coeff = shortest((t.coeff * den).expand());
+    t.coeff = shortest((t.coeff * den).expand(), n);
     out.terms.push_back(std::move(t));
   }
   // Highest multiple angles first, the constant last (the thesis's order).
