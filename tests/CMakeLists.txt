@@ -82,6 +82,13 @@ if(CLYDE_BENCH)
   add_executable(dyngen_bench bench/dyngen_bench.cpp)
   target_link_libraries(dyngen_bench PRIVATE clyde_blocks_dyngen benchmark::benchmark)
   target_compile_definitions(dyngen_bench PRIVATE CLYDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # dyngen's generated C++ against the arm block's CRBA + RNEA and ABA.
+  add_executable(dyngen_cpp_bench bench/dyngen_cpp_bench.cpp blocks/support/random_chain.cpp)
+  target_link_libraries(dyngen_cpp_bench PRIVATE clyde_dyngen_generated clyde_blocks_dyngen
+                        clyde_test_tree benchmark::benchmark)
+  target_compile_definitions(dyngen_cpp_bench PRIVATE CLYDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME bench.dyngen_cpp COMMAND dyngen_cpp_bench --benchmark_min_time=0.01)
+  set_tests_properties(bench.dyngen_cpp PROPERTIES LABELS bench)
   add_executable(arm_bench bench/arm_bench.cpp blocks/support/random_chain.cpp)
   target_link_libraries(arm_bench PRIVATE clyde_blocks_arm clyde_test_tree benchmark::benchmark)
   add_test(NAME bench.arm COMMAND arm_bench --benchmark_min_time=0.01)
@@ -166,6 +173,25 @@ if(CLYDE_FUZZ)
 endif()
 
 clyde_test_folder(blocks blocks clyde_blocks clyde_test_support clyde_session)
+
+# dyngen's C++ output (dyngen FILE cpp FILE.cpp), written at build time by
+# the clyde binary for the three-link arm and the PUMA 560 of blocks/arms,
+# compiled into the blocks tests (against RNEA and CRBA) and into
+# dyngen_cpp_bench (against them and ABA).
+set(dyngen_cpp_dir ${CMAKE_CURRENT_BINARY_DIR}/dyngen_cpp)
+set(dyngen_cpp_sources)
+foreach(arm IN ITEMS three_link puma560)
+  set(out ${dyngen_cpp_dir}/${arm}.cpp)
+  add_custom_command(OUTPUT ${out}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${dyngen_cpp_dir}
+    COMMAND $<TARGET_FILE:clyde> dyngen ${CMAKE_CURRENT_SOURCE_DIR}/blocks/arms/${arm}.dh cpp ${out}
+    DEPENDS clyde ${CMAKE_CURRENT_SOURCE_DIR}/blocks/arms/${arm}.dh
+    COMMENT "dyngen blocks/arms/${arm}.dh cpp"
+    VERBATIM)
+  list(APPEND dyngen_cpp_sources ${out})
+endforeach()
+add_library(clyde_dyngen_generated STATIC ${dyngen_cpp_sources})
+target_link_libraries(blocks_tests PRIVATE clyde_dyngen_generated)
 
 # The prompt's line editing, typed at through a pseudo-terminal (forkpty:
 # libutil): line_reader_demo reads lines with LineReader and echoes them.

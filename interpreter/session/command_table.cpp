@@ -87,7 +87,7 @@ const std::vector<CommandInfo>& command_table() {
       {"if", "if CONDITION goto LABEL", "jump when the condition holds (non-zero)", nullptr},
       {"goto", "goto LABEL", "jump to LABEL (in macros and command files)", nullptr},
       {"label", "label NAME", "a place GOTO can jump to", nullptr},
-      {"dyngen", "dyngen FILE [ne|le] [text|latex|system FILE.t|motion FILE.t]",
+      {"dyngen", "dyngen FILE [ne|le] [text|latex|system FILE.t|motion FILE.t|cpp FILE.cpp]",
        "derive an arm's M(q) and Q(q, q') symbolically (Newton-Euler or Lagrange-Euler) from a "
        "table whose entries may be names; print them or write a system",
        &CommandRunner::dyngen},

@@ -283,5 +283,51 @@ TEST(Dyngen, Puma560MatchesRneaAndCrba) {
     expect_matches_rnea(chain, derive(t.chain, method), rng);
 }
 
+// --- the generated C++ (dyngen FILE cpp FILE.cpp, written at build time by
+// tests/CMakeLists.txt) -------------------------------------------------------
+
+}  // namespace
+}  // namespace clyde::blocks::arm::symbolic
+
+namespace clyde_dyngen {
+void three_link(const double* q, const double* qd, double* m, double* Q);
+void puma560(const double* q, const double* qd, double* m, double* Q);
+}  // namespace clyde_dyngen
+
+namespace clyde::blocks::arm::symbolic {
+namespace {
+
+using Generated = void (*)(const double*, const double*, double*, double*);
+
+void expect_generated_matches_rnea(const std::string& arm, Generated f) {
+  const SymTable t = read_sym_table(std::string(CLYDE_SOURCE_DIR) + "/tests/blocks/arms/" + arm + ".dh");
+  ASSERT_TRUE(t.ok()) << t.errors[0];
+  const Chain chain = to_numeric(t.chain);
+  const int n = chain.joints();
+  Workspace ws(chain);
+  std::mt19937_64 rng(7);
+  for (int trial = 0; trial < 20; ++trial) {
+    const test::RandomState st = test::random_state(chain, rng);
+    Eigen::MatrixXd m(n, n);
+    Eigen::VectorXd q(n);
+    mass_matrix(chain, ws, st.q, m);
+    bias(chain, ws, st.q, st.qd, q);
+    std::vector<double> gm(static_cast<std::size_t>(n * n)), gq(static_cast<std::size_t>(n));
+    f(st.q.data(), st.qd.data(), gm.data(), gq.data());
+    const double scale_m = m.cwiseAbs().maxCoeff(), scale_q = std::max(1.0, q.cwiseAbs().maxCoeff());
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j)
+        EXPECT_NEAR(gm[static_cast<std::size_t>(i * n + j)], m(i, j), 1e-12 * scale_m)
+            << arm << " M(" << i + 1 << "," << j + 1 << ")";
+      EXPECT_NEAR(gq[static_cast<std::size_t>(i)], q[i], 1e-12 * scale_q) << arm << " Q(" << i + 1 << ")";
+    }
+  }
+}
+
+TEST(Dyngen, GeneratedCppMatchesRneaAndCrba) {
+  expect_generated_matches_rnea("three_link", &clyde_dyngen::three_link);
+  expect_generated_matches_rnea("puma560", &clyde_dyngen::puma560);
+}
+
 }  // namespace
 }  // namespace clyde::blocks::arm::symbolic

@@ -1,12 +1,15 @@
 // dyngen's arguments: which table, which derivation, which output.
 #include "blocks/arm/symbolic/dyngen_tool.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "blocks/arm/symbolic/derive.hpp"
 #include "blocks/arm/symbolic/emit.hpp"
+#include "blocks/arm/symbolic/emit_cpp.hpp"
 #include "blocks/arm/symbolic/symbolic_table.hpp"
 #include "blocks/arm/table_lines.hpp"
 
@@ -34,7 +37,7 @@ interp::ToolError at(const Word& w, std::string message) {
 std::optional<interp::ToolError> run(std::string_view args, std::ostream& out) {
   const std::vector<Word> w = words(args);
   if (w.empty())
-    return interp::ToolError{"expected an arm table file: dyngen FILE [ne|le] [text|latex|system FILE.t]",
+    return interp::ToolError{"expected an arm table file: dyngen FILE [ne|le] [text|latex|system FILE.t|motion FILE.t|cpp FILE.cpp]",
                              args.size(), 1};
   std::size_t k = 1;
   Method method = Method::NewtonEuler;
@@ -42,7 +45,7 @@ std::optional<interp::ToolError> run(std::string_view args, std::ostream& out) {
     method = w[k].text == "ne" ? Method::NewtonEuler : Method::LagrangeEuler;
     ++k;
   }
-  enum class Output { Text, Latex, System, Motion } output = Output::Text;
+  enum class Output { Text, Latex, System, Motion, Cpp } output = Output::Text;
   std::string target;
   if (k < w.size()) {
     const std::string& o = w[k].text;
@@ -50,10 +53,10 @@ std::optional<interp::ToolError> run(std::string_view args, std::ostream& out) {
     else if (o == "latex") output = Output::Latex;
     else if (o == "system") output = Output::System;
     else if (o == "motion") output = Output::Motion;
-    else if (o == "cpp")
-      return at(w[k], "C++ output is not implemented yet; use text, latex, system FILE.t or motion FILE.t");
+    else if (o == "cpp") output = Output::Cpp;
     else
-      return at(w[k], "expected ne, le, text, latex, system FILE.t or motion FILE.t, found '" + o + "'");
+      return at(w[k], "expected ne, le, text, latex, system FILE.t, motion FILE.t or cpp FILE.cpp, found '" +
+                          o + "'");
     ++k;
     if (output == Output::System || output == Output::Motion) {
       if (k >= w.size())
@@ -61,6 +64,20 @@ std::optional<interp::ToolError> run(std::string_view args, std::ostream& out) {
       target = w[k++].text;
       if (std::filesystem::path(target).extension() != ".t")
         return at(w[k - 1], "a system file's name ends in .t, as in arm2.t");
+    } else if (output == Output::Cpp) {
+      if (k >= w.size())
+        return interp::ToolError{"expected the C++ file to write after 'cpp'", args.size(), 1};
+      target = w[k++].text;
+      if (std::filesystem::path(target).extension() != ".cpp")
+        return at(w[k - 1], "a C++ file's name ends in .cpp, as in arm2.cpp");
+      const std::string stem = std::filesystem::path(target).stem().string();
+      const bool identifier = !stem.empty() && !std::isdigit(static_cast<unsigned char>(stem[0])) &&
+                              std::all_of(stem.begin(), stem.end(), [](char c) {
+                                return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+                              });
+      if (!identifier)
+        return at(w[k - 1], "the function is named after the file, and '" + stem +
+                                "' is not a C++ identifier (letters, digits and _, not starting with a digit)");
     }
   }
   if (k < w.size()) return at(w[k], "unexpected '" + w[k].text + "'");
@@ -72,6 +89,17 @@ std::optional<interp::ToolError> run(std::string_view args, std::ostream& out) {
     return at(w[0], all);
   }
   const Dynamics d = derive(table.chain, method);
+  if (output == Output::Cpp) {
+    std::ostringstream text;
+    const std::string name = std::filesystem::path(target).stem().string();
+    const std::string problem = write_cpp(table.chain, d, method, name, w[0].text, text);
+    if (!problem.empty()) return at(w[0], problem);
+    std::ofstream file(target, std::ios::binary);
+    if (!(file << text.str())) return at(w[k - 1], "cannot write '" + target + "'");
+    out << "wrote " << target << ": void clyde_dyngen::" << name
+        << "(const double* q, const double* qd, double* m, double* Q), " << d.n << " joints\n";
+    return std::nullopt;
+  }
   if (output == Output::System || output == Output::Motion) {
     std::ostringstream text;
     const std::string name = std::filesystem::path(target).stem().string();
@@ -98,7 +126,7 @@ std::optional<interp::ToolError> run(std::string_view args, std::ostream& out) {
 
 interp::ToolType dyngen_tool() {
   return {.name = "dyngen",
-          .usage = "dyngen FILE [ne|le] [text|latex|system FILE.t|motion FILE.t]",
+          .usage = "dyngen FILE [ne|le] [text|latex|system FILE.t|motion FILE.t|cpp FILE.cpp]",
           .summary = "derive an arm's M(q) and Q(q, q') symbolically from a table whose entries may "
                      "be names",
           .run = &run};

@@ -1,0 +1,172 @@
+// The C++ writer of emit_cpp.hpp.
+#include "blocks/arm/symbolic/emit_cpp.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "blocks/arm/symbolic/trig_form.hpp"
+
+namespace clyde::blocks::arm::symbolic {
+
+using GiNaC::ex;
+
+namespace {
+
+// The shortest text that reads back as the same double.
+std::string literal(const GiNaC::numeric& x) {
+  char buf[32];
+  const auto end = std::to_chars(buf, buf + sizeof buf, x.to_double()).ptr;
+  std::string s(buf, end);
+  if (s.find_first_of(".en") == std::string::npos) s += ".0";
+  return s[0] == '-' ? "(" + s + ")" : s;
+}
+
+// A coefficient (numbers, the joint rates, prismatic joints' positions) as
+// a C++ expression; integer powers as products.
+std::string cxx(const ex& e, int n) {
+  if (GiNaC::is_a<GiNaC::numeric>(e)) return literal(GiNaC::ex_to<GiNaC::numeric>(e));
+  if (GiNaC::is_a<GiNaC::symbol>(e)) {
+    for (int i = 1; i <= n; ++i) {
+      if (e.is_equal(joint(i).qd)) return "qd[" + std::to_string(i - 1) + "]";
+      if (e.is_equal(joint(i).q)) return "q[" + std::to_string(i - 1) + "]";
+    }
+    throw std::logic_error("symbol " + GiNaC::ex_to<GiNaC::symbol>(e).get_name() + " left in a numeric arm");
+  }
+  // Terms and factors sorted by their text: GiNaC's order of them follows
+  // run-dependent hashes, and the source must not change from run to run.
+  if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
+    std::vector<std::string> parts;
+    for (std::size_t i = 0; i < e.nops(); ++i) parts.push_back(cxx(e.op(i), n));
+    std::sort(parts.begin(), parts.end());
+    const bool sum = GiNaC::is_a<GiNaC::add>(e);
+    std::string s;
+    for (std::size_t i = 0; i < parts.size(); ++i) s += (i ? (sum ? " + " : "*") : "") + parts[i];
+    return sum ? "(" + s + ")" : s;
+  }
+  if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(1)) &&
+      GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_pos_integer()) {
+    const std::string b = cxx(e.op(0), n);
+    std::string s = "(" + b;
+    for (int k = 1; k < GiNaC::ex_to<GiNaC::numeric>(e.op(1)).to_int(); ++k) s += "*" + b;
+    return s + ")";
+  }
+  std::ostringstream o;
+  o << e;
+  throw std::logic_error("cannot write " + o.str() + " as C++");
+}
+
+// cos and sin of the angles k.q, each defined once, before its first use.
+class Angles {
+ public:
+  explicit Angles(int n) : n_(n) {}
+
+  // The C++ names (or negated names) of cos(k.q) and sin(k.q).
+  std::pair<std::string, std::string> of(const std::vector<int>& k) {
+    int nonzero = 0, last = -1;
+    for (int i = 0; i < n_; ++i)
+      if (k[static_cast<std::size_t>(i)] != 0) ++nonzero, last = i;
+    if (nonzero == 1 && std::abs(k[static_cast<std::size_t>(last)]) == 1) {
+      const std::string i = std::to_string(last + 1);
+      used_[last] = true;
+      return {"c" + i, k[static_cast<std::size_t>(last)] > 0 ? "s" + i : "(-s" + i + ")"};
+    }
+    if (const auto it = names_.find(k); it != names_.end()) return it->second;
+    // k = k' + sign * e_last: cos(a + b) = ca cb - sa sb, sin(a + b) = sa cb + ca sb.
+    std::vector<int> rest(k);
+    const int sign = k[static_cast<std::size_t>(last)] > 0 ? 1 : -1;
+    rest[static_cast<std::size_t>(last)] -= sign;
+    std::vector<int> unit(static_cast<std::size_t>(n_), 0);
+    unit[static_cast<std::size_t>(last)] = sign;
+    const auto [ca, sa] = of(rest);
+    const auto [cb, sb] = of(unit);
+    std::string id;
+    for (int x : k) id += "_" + (x < 0 ? "m" + std::to_string(-x) : std::to_string(x));
+    const std::string c = "c" + id, s = "s" + id;
+    body_ << "  [[maybe_unused]] const double " << c << " = " << ca << "*" << cb << " - " << sa << "*" << sb
+          << ", " << s << " = " << sa << "*" << cb << " + " << ca << "*" << sb << ";\n";
+    return names_[k] = {c, s};
+  }
+
+  // The cosines and sines of the joint angles themselves, then the rest.
+  void write(std::ostream& out) const {
+    for (const auto& [i, u] : used_)
+      out << "  [[maybe_unused]] const double c" << i + 1 << " = std::cos(q[" << i << "]), s" << i + 1 << " = std::sin(q[" << i
+           << "]);\n";
+    out << body_.str();
+  }
+
+ private:
+  int n_;
+  std::map<int, bool> used_;
+  std::map<std::vector<int>, std::pair<std::string, std::string>> names_;
+  std::ostringstream body_;
+};
+
+std::string entry(const ex& e, int n, Angles& angles) {
+  const CompactForm f = compact(e, n);
+  if (f.terms.empty()) return "0.0";
+  std::string s;
+  for (const TrigTerm& t : f.terms) {
+    const std::string c = cxx(GiNaC::evalf(t.coeff / f.den), n);
+    const bool constant = std::all_of(t.k.begin(), t.k.end(), [](int x) { return x == 0; });
+    if (!s.empty()) s += "\n      + ";
+    if (constant) {
+      s += c;
+    } else {
+      const auto [cos_k, sin_k] = angles.of(t.k);
+      s += c + "*" + (t.sine ? sin_k : cos_k);
+    }
+  }
+  return s;
+}
+
+bool identifier(const std::string& s) {
+  if (s.empty() || std::isdigit(static_cast<unsigned char>(s[0]))) return false;
+  for (char c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+  return true;
+}
+
+}  // namespace
+
+std::string write_cpp(const SymChain& chain, const Dynamics& d, Method method, const std::string& name,
+                      const std::string& source, std::ostream& out) {
+  if (!identifier(name))
+    return "the function is named after the file, and '" + name +
+           "' is not a C++ identifier (letters, digits and _, not starting with a digit)";
+  std::string missing;
+  GiNaC::exmap values;
+  for (const GiNaC::symbol& p : chain.parameters) {
+    const auto it = chain.values.find(p.get_name());
+    if (it == chain.values.end()) missing += (missing.empty() ? "" : ", ") + p.get_name();
+    else values[p] = it->second;
+  }
+  if (!missing.empty())
+    return "the table gives no value for " + missing +
+           "; C++ source needs a number for each (add a line 'value NAME NUMBER')";
+  const int n = d.n;
+  Angles angles(n);
+  std::vector<std::string> m, q;
+  for (const ex& e : d.m) m.push_back(entry(e.subs(values), n, angles));
+  for (const ex& e : d.q) q.push_back(entry(e.subs(values), n, angles));
+  out << "// tau = M(q) q'' + Q(q, q') of the arm in " << source << ", derived by "
+      << (method == Method::NewtonEuler ? "Newton-Euler" : "Lagrange-Euler")
+      << "\n// by Clyde's dyngen; regenerate it rather than edit it.\n"
+      << "// q, qd: the " << n << " joint positions (rad, or m for a prismatic joint) and rates;\n"
+      << "// m: M row-major (" << n * n << " entries); Q: " << n << " entries.\n"
+      << "#include <cmath>\n\nnamespace clyde_dyngen {\n\n"
+      << "void " << name << "(const double* q, const double* qd, double* m, double* Q) {\n"
+      << "  (void)q;\n  (void)qd;\n";
+  angles.write(out);
+  for (std::size_t i = 0; i < m.size(); ++i) out << "  m[" << i << "] = " << m[i] << ";\n";
+  for (std::size_t i = 0; i < q.size(); ++i) out << "  Q[" << i << "] = " << q[i] << ";\n";
+  out << "}\n\n}  // namespace clyde_dyngen\n";
+  return "";
+}
+
+}  // namespace clyde::blocks::arm::symbolic
