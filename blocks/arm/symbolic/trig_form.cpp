@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "blocks/arm/symbolic/coefficient_factor.hpp"
+#include "blocks/arm/symbolic/multiple_angles.hpp"
 #include "blocks/arm/symbolic/symbolic_table.hpp"
 
 namespace clyde::blocks::arm::symbolic {
@@ -282,8 +283,12 @@ ex laurent(const ex& e, int n) {
 }
 
 
-CompactForm compact(const ex& e, int n) {
-  const ex laurent = symbolic::laurent(e.expand(), n);
+namespace {
+
+// The multiple-angle terms through the Laurent polynomial: for expressions
+// that hold cos or sin of combinations of the q_i already.
+std::vector<TrigTerm> terms_by_laurent(const ex& e, int n) {
+  const ex laurent = symbolic::laurent(e, n);
   std::map<std::vector<int>, ex> by_k;
   auto add_term = [&](const ex& t) {
     std::vector<int> k;
@@ -296,7 +301,6 @@ CompactForm compact(const ex& e, int n) {
   else if (!laurent.is_zero())
     add_term(laurent);
 
-  CompactForm out;
   std::vector<TrigTerm> raw;
   for (const auto& [k, ck] : by_k) {
     std::size_t first = 0;
@@ -315,6 +319,23 @@ CompactForm compact(const ex& e, int n) {
     if (!a.is_zero()) raw.push_back({k, false, a});
     if (!b.is_zero()) raw.push_back({k, true, b});
   }
+  return raw;
+}
+
+}  // namespace
+
+CompactForm compact(const ex& e, int n) {
+  const ex expanded = e.expand();
+  std::vector<TrigTerm> raw;
+  if (const auto by_k = multiple_angles(expanded, n)) {
+    for (const auto& [k, c] : *by_k) {
+      if (!c.cos.is_zero()) raw.push_back({k, false, c.cos});
+      if (!c.sin.is_zero()) raw.push_back({k, true, c.sin});
+    }
+  } else {
+    raw = terms_by_laurent(expanded, n);
+  }
+  CompactForm out;
   // One integer denominator for the whole entry, as the thesis prints them.
   GiNaC::numeric den = 1;
   for (const TrigTerm& t : raw) {
