@@ -4,11 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <random>
 #include <sstream>
 
 #include "blocks/arm/dynamics.hpp"
+#include "blocks/arm/symbolic/coefficient_factor.hpp"
 #include "blocks/arm/symbolic/derive.hpp"
 #include "blocks/arm/symbolic/emit.hpp"
 #include "blocks/arm/symbolic/symbolic_table.hpp"
@@ -104,6 +106,37 @@ TEST(Dyngen, NewtonEulerEqualsLagrangeEulerSymbolicallyUpToFourLinks) {
       EXPECT_TRUE(equal(ne.q[static_cast<std::size_t>(i)], le.q[static_cast<std::size_t>(i)], n))
           << "n = " << n << ", Q(" << i + 1 << ")";
   }
+}
+
+// The monomial rewrite of multiple_angles.hpp against the Laurent
+// polynomial of the whole entry, on every entry of a four-link chain.
+TEST(Dyngen, CompactFormEqualsItsEntryUpToFourLinks) {
+  const int n = 4;
+  const SymChain ch = table(symbolic_table(n, true));
+  const Dynamics d = derive(ch, Method::NewtonEuler);
+  for (std::size_t i = 0; i < d.m.size(); ++i)
+    EXPECT_TRUE(equal(to_ex(compact(d.m[i], n)), d.m[i], n)) << "M entry " << i;
+  for (std::size_t i = 0; i < d.q.size(); ++i)
+    EXPECT_TRUE(equal(to_ex(compact(d.q[i], n)), d.q[i], n)) << "Q(" << i + 1 << ")";
+}
+
+TEST(Dyngen, CoefficientsFactorIntoParametersTimesRates) {
+  std::map<std::string, GiNaC::symbol> s;
+  const ex p = parse_expression("l3^2*m3+4*I3Y-4*I3X", s);
+  const ex qd1 = joint(1).qd, qd2 = joint(2).qd, qd3 = joint(3).qd;
+  const ex e = (-2 * p * (qd2 + qd3) * qd1).expand();
+  const ex f = factor_coefficient(e, 3);
+  EXPECT_TRUE((f - e).expand().is_zero()) << f;
+  // A product of the number, qd1 and two sums: nothing expanded.
+  ASSERT_TRUE(GiNaC::is_a<GiNaC::mul>(f)) << f;
+  int sums = 0;
+  for (std::size_t i = 0; i < f.nops(); ++i) sums += GiNaC::is_a<GiNaC::add>(f.op(i));
+  EXPECT_EQ(sums, 2) << f;
+  // Two classes of rate monomials: P (qd1 qd2 + qd1 qd3) + m3 qd3^2.
+  const ex g = (e + s.at("m3") * qd3 * qd3).expand();
+  const ex fg = factor_coefficient(g, 3);
+  EXPECT_TRUE((fg - g).expand().is_zero()) << fg;
+  EXPECT_TRUE(GiNaC::is_a<GiNaC::add>(fg) && fg.nops() == 2) << fg;
 }
 
 TEST(Dyngen, TableErrorsNameLineAndColumn) {
