@@ -175,12 +175,12 @@ endif()
 clyde_test_folder(blocks blocks clyde_blocks clyde_test_support clyde_session)
 
 # dyngen's C++ output (dyngen FILE cpp FILE.cpp), written at build time by
-# the clyde binary for the three-link arm and the PUMA 560 of blocks/arms,
+# the clyde binary for the three-link arm, the PUMA 560 and slide3 of blocks/arms,
 # compiled into the blocks tests (against RNEA and CRBA) and into
 # dyngen_cpp_bench (against them and ABA).
 set(dyngen_cpp_dir ${CMAKE_CURRENT_BINARY_DIR}/dyngen_cpp)
 set(dyngen_cpp_sources)
-foreach(arm IN ITEMS three_link puma560)
+foreach(arm IN ITEMS three_link puma560 slide3)
   set(out ${dyngen_cpp_dir}/${arm}.cpp)
   add_custom_command(OUTPUT ${out}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${dyngen_cpp_dir}

@@ -325,6 +325,7 @@ TEST(Dyngen, Puma560MatchesRneaAndCrba) {
 namespace clyde_dyngen {
 void three_link(const double* q, const double* qd, double* m, double* Q);
 void puma560(const double* q, const double* qd, double* m, double* Q);
+void slide3(const double* q, const double* qd, double* m, double* Q);
 }  // namespace clyde_dyngen
 
 namespace clyde::blocks::arm::symbolic {
@@ -360,6 +361,7 @@ void expect_generated_matches_rnea(const std::string& arm, Generated f) {
 TEST(Dyngen, GeneratedCppMatchesRneaAndCrba) {
   expect_generated_matches_rnea("three_link", &clyde_dyngen::three_link);
   expect_generated_matches_rnea("puma560", &clyde_dyngen::puma560);
+  expect_generated_matches_rnea("slide3", &clyde_dyngen::slide3);
 }
 
 }  // namespace
