@@ -4,11 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <random>
 #include <sstream>
 
 #include "blocks/arm/dynamics.hpp"
+#include "blocks/arm/symbolic/coefficient_factor.hpp"
 #include "blocks/arm/symbolic/derive.hpp"
 #include "blocks/arm/symbolic/emit.hpp"
 #include "blocks/arm/symbolic/symbolic_table.hpp"
@@ -106,6 +108,37 @@ TEST(Dyngen, NewtonEulerEqualsLagrangeEulerSymbolicallyUpToFourLinks) {
   }
 }
 
+// The monomial rewrite of multiple_angles.hpp against the Laurent
+// polynomial of the whole entry, on every entry of a four-link chain.
+TEST(Dyngen, CompactFormEqualsItsEntryUpToFourLinks) {
+  const int n = 4;
+  const SymChain ch = table(symbolic_table(n, true));
+  const Dynamics d = derive(ch, Method::NewtonEuler);
+  for (std::size_t i = 0; i < d.m.size(); ++i)
+    EXPECT_TRUE(equal(to_ex(compact(d.m[i], n)), d.m[i], n)) << "M entry " << i;
+  for (std::size_t i = 0; i < d.q.size(); ++i)
+    EXPECT_TRUE(equal(to_ex(compact(d.q[i], n)), d.q[i], n)) << "Q(" << i + 1 << ")";
+}
+
+TEST(Dyngen, CoefficientsFactorIntoParametersTimesRates) {
+  std::map<std::string, GiNaC::symbol> s;
+  const ex p = parse_expression("l3^2*m3+4*I3Y-4*I3X", s);
+  const ex qd1 = joint(1).qd, qd2 = joint(2).qd, qd3 = joint(3).qd;
+  const ex e = (-2 * p * (qd2 + qd3) * qd1).expand();
+  const ex f = factor_coefficient(e, 3);
+  EXPECT_TRUE((f - e).expand().is_zero()) << f;
+  // A product of the number, qd1 and two sums: nothing expanded.
+  ASSERT_TRUE(GiNaC::is_a<GiNaC::mul>(f)) << f;
+  int sums = 0;
+  for (std::size_t i = 0; i < f.nops(); ++i) sums += GiNaC::is_a<GiNaC::add>(f.op(i));
+  EXPECT_EQ(sums, 2) << f;
+  // Two classes of rate monomials: P (qd1 qd2 + qd1 qd3) + m3 qd3^2.
+  const ex g = (e + s.at("m3") * qd3 * qd3).expand();
+  const ex fg = factor_coefficient(g, 3);
+  EXPECT_TRUE((fg - g).expand().is_zero()) << fg;
+  EXPECT_TRUE(GiNaC::is_a<GiNaC::add>(fg) && fg.nops() == 2) << fg;
+}
+
 TEST(Dyngen, TableErrorsNameLineAndColumn) {
   const auto first_error = [](const std::string& text) {
     const SymTable t = parse_sym_table(text, "arm.dh");
@@ -200,9 +233,10 @@ double at(const ex& e, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, int 
   return to_double(e.subs(m));
 }
 
-void expect_matches_rnea(int n, Method method, std::mt19937_64& rng) {
-  const Chain chain = random_arm(n, rng);
-  const Dynamics d = derive(to_symbolic(chain), method);
+// The entries of d against the arm block's CRBA and RNEA on `chain`, at
+// three random states, to 1e-12 of the largest entry.
+void expect_matches_rnea(const Chain& chain, const Dynamics& d, std::mt19937_64& rng) {
+  const int n = chain.joints();
   Workspace ws(chain);
   for (int trial = 0; trial < 3; ++trial) {
     const test::RandomState st = test::random_state(chain, rng);
@@ -221,6 +255,11 @@ void expect_matches_rnea(int n, Method method, std::mt19937_64& rng) {
   }
 }
 
+void expect_matches_rnea(int n, Method method, std::mt19937_64& rng) {
+  const Chain chain = random_arm(n, rng);
+  expect_matches_rnea(chain, derive(to_symbolic(chain), method), rng);
+}
+
 TEST(Dyngen, NewtonEulerMatchesRneaAndCrbaUpToSixLinksWithPrismaticJoints) {
   std::mt19937_64 rng(12);
   for (int n = 1; n <= 6; ++n) expect_matches_rnea(n, Method::NewtonEuler, rng);
@@ -229,6 +268,100 @@ TEST(Dyngen, NewtonEulerMatchesRneaAndCrbaUpToSixLinksWithPrismaticJoints) {
 TEST(Dyngen, LagrangeEulerMatchesRneaAndCrbaUpToSixLinks) {
   std::mt19937_64 rng(21);
   for (int n = 1; n <= 6; ++n) expect_matches_rnea(n, Method::LagrangeEuler, rng);
+}
+
+// The numeric chain of a table without symbols, not checked as the arm
+// block's reader checks it (its inertias need not be a rigid body's).
+Chain to_numeric(const SymChain& s) {
+  Chain c;
+  for (const SymLink& k : s.links) {
+    Link l;
+    l.joint = k.prismatic ? Link::Joint::Prismatic : Link::Joint::Revolute;
+    l.a = to_double(k.a);
+    l.alpha = to_double(k.alpha);
+    l.d = to_double(k.d);
+    l.theta = to_double(k.theta);
+    l.mass = to_double(k.mass);
+    for (int i = 0; i < 3; ++i) {
+      l.com[i] = to_double(k.com[static_cast<std::size_t>(i)]);
+      for (int j = 0; j < 3; ++j)
+        l.inertia(i, j) = to_double(k.inertia[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)]);
+    }
+    l.friction = to_double(k.friction);
+    l.damper = to_double(k.damper);
+    l.spring = to_double(k.spring);
+    l.rest = to_double(k.rest);
+    c.links.push_back(l);
+  }
+  for (int i = 0; i < 3; ++i) {
+    c.gravity[i] = to_double(s.gravity[static_cast<std::size_t>(i)]);
+    c.end_point[i] = to_double(s.end_point[static_cast<std::size_t>(i)]);
+  }
+  c.end_mass = to_double(s.end_mass);
+  return c;
+}
+
+// The PUMA 560 (Corke's data, tests/blocks/arms/puma560.dh): exact
+// decimals in the derivation (0.4318 is 4318/10000), doubles in the RNEA.
+// The arm block's reader refuses the table: link 3's published principal
+// moments 0.066, 0.086, 0.0125 break the triangle inequality (no rigid
+// body has them); the RNEA computes with them all the same.
+TEST(Dyngen, Puma560MatchesRneaAndCrba) {
+  const SymTable t = read_sym_table(std::string(CLYDE_SOURCE_DIR) + "/tests/blocks/arms/puma560.dh");
+  ASSERT_TRUE(t.ok()) << t.errors[0];
+  const Chain chain = to_numeric(t.chain);
+  ASSERT_EQ(chain.joints(), 6);
+  std::mt19937_64 rng(560);
+  for (Method method : {Method::NewtonEuler, Method::LagrangeEuler})
+    expect_matches_rnea(chain, derive(t.chain, method), rng);
+}
+
+// --- the generated C++ (dyngen FILE cpp FILE.cpp, written at build time by
+// tests/CMakeLists.txt) -------------------------------------------------------
+
+}  // namespace
+}  // namespace clyde::blocks::arm::symbolic
+
+namespace clyde_dyngen {
+void three_link(const double* q, const double* qd, double* m, double* Q);
+void puma560(const double* q, const double* qd, double* m, double* Q);
+void slide3(const double* q, const double* qd, double* m, double* Q);
+}  // namespace clyde_dyngen
+
+namespace clyde::blocks::arm::symbolic {
+namespace {
+
+using Generated = void (*)(const double*, const double*, double*, double*);
+
+void expect_generated_matches_rnea(const std::string& arm, Generated f) {
+  const SymTable t = read_sym_table(std::string(CLYDE_SOURCE_DIR) + "/tests/blocks/arms/" + arm + ".dh");
+  ASSERT_TRUE(t.ok()) << t.errors[0];
+  const Chain chain = to_numeric(t.chain);
+  const int n = chain.joints();
+  Workspace ws(chain);
+  std::mt19937_64 rng(7);
+  for (int trial = 0; trial < 20; ++trial) {
+    const test::RandomState st = test::random_state(chain, rng);
+    Eigen::MatrixXd m(n, n);
+    Eigen::VectorXd q(n);
+    mass_matrix(chain, ws, st.q, m);
+    bias(chain, ws, st.q, st.qd, q);
+    std::vector<double> gm(static_cast<std::size_t>(n * n)), gq(static_cast<std::size_t>(n));
+    f(st.q.data(), st.qd.data(), gm.data(), gq.data());
+    const double scale_m = m.cwiseAbs().maxCoeff(), scale_q = std::max(1.0, q.cwiseAbs().maxCoeff());
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j)
+        EXPECT_NEAR(gm[static_cast<std::size_t>(i * n + j)], m(i, j), 1e-12 * scale_m)
+            << arm << " M(" << i + 1 << "," << j + 1 << ")";
+      EXPECT_NEAR(gq[static_cast<std::size_t>(i)], q[i], 1e-12 * scale_q) << arm << " Q(" << i + 1 << ")";
+    }
+  }
+}
+
+TEST(Dyngen, GeneratedCppMatchesRneaAndCrba) {
+  expect_generated_matches_rnea("three_link", &clyde_dyngen::three_link);
+  expect_generated_matches_rnea("puma560", &clyde_dyngen::puma560);
+  expect_generated_matches_rnea("slide3", &clyde_dyngen::slide3);
 }
 
 }  // namespace
