@@ -8,6 +8,7 @@
 #include "interpreter/session/search_path.hpp"
 #include "interpreter/session/session.hpp"
 #include "interpreter/text/suggest.hpp"
+#include "lang/argument_forms.hpp"
 #include "lang/parse.hpp"
 
 namespace clyde::interp {
@@ -216,6 +217,33 @@ void Session::execute(const CommandRef& ref) {
        cmd.verb.length());
 }
 
+std::string Session::call_argument(const CommandRef& call, size_t i, const std::string& text) {
+  const ast::CommandArg& a = call.command().args[i];
+  auto fail = [&](const std::string& message) {
+    UserError e;
+    e.diagnostics.error(call.file->source, a.offset, message, a.end - a.offset);
+    throw e;
+  };
+  Diagnostics diags;
+  const auto own = std::make_shared<const Source>("<argument>", text);
+  const std::optional<ast::WordTemplate> t =
+      parse_word_template(own, 0, static_cast<uint32_t>(text.size()), diags);
+  if (!t) fail((diags.all().empty() ? std::string("malformed") : diags.all().front().message) + " (in '" + text + "')");
+  std::string out;
+  for (const ast::TemplatePiece& piece : t->pieces) {
+    if (piece.kind == ast::TemplatePiece::Kind::Text) {
+      out += piece.text;
+    } else if (const std::string* actual = macro_argument(piece.name.key)) {
+      out += *actual;
+    } else if (auto v = macro_variable(piece.name.key)) {
+      out += format_number(*v);
+    } else {
+      fail("'$" + piece.name.text + "' names no macro argument or variable");
+    }
+  }
+  return out;
+}
+
 void Session::call_macro(const Macro& macro, const CommandRef& call) {
   const ast::Command& cmd = call.command();
   const bool is_header = &call.command() == &macro.header.command();
@@ -237,6 +265,9 @@ void Session::call_macro(const Macro& macro, const CommandRef& call) {
         if (auto it = frames_.back().arguments.find(ast::lower(text));
             it != frames_.back().arguments.end())
           text = it->second;
+      if (text == cmd.args[i].text && text.find('$') != std::string::npos &&
+          (cmd.args[i].kind == ast::CommandArg::Kind::Word || cmd.args[i].kind == ast::CommandArg::Kind::Quoted))
+        text = call_argument(call, i, text);
       frame.arguments[macro.formals[i]] = text;
     } else if (macro.defaults[i]) {
       frame.arguments[macro.formals[i]] = *macro.defaults[i];

@@ -222,6 +222,9 @@ class Session {
   // Runs one command; throws UserError.
   void execute(const CommandRef& ref);
   void call_macro(const Macro& macro, const CommandRef& call);
+  // A macro call's argument i with its `$name` templates filled in where the
+  // call stands (in the callee the names would be the callee's).
+  std::string call_argument(const CommandRef& call, size_t i, const std::string& text);
   const Macro* find_macro(const std::string& key, const CommandRef& call);
   bool load_command_file(const std::filesystem::path& path, bool keep_going);
   // name_value seen from macro level `level` (frames_[level - 1] is the

@@ -7,7 +7,8 @@
 " (section 6.2.4: 12.5 V where the record stops at 12 V). Then the five-
 " parameter fit, the open-loop comparison written to
 " out/thesis/ch6_$tag.csv and .svg (the thesis's Figs. $figs), and the fit
-" with a2 = 0. The motor's own a2 is 0.5 unless a2true says.
+" with a2 = 0. The motor's own a2 is 0.5 unless a2true says. Between
+" the two, the output-error fit from the first one's estimates (ch6_oe).
 MACRO ch6_case kp tag figs amplitude: 2 period: 2 over: 1 a2true: 0.5
 syst m=dcmotor c=dsc1 sq=square ch6_record ch6_loop
 par a2[m]: a2true
@@ -31,5 +32,6 @@ split 2 1 2
 plot u
 axes h 't [s]' v 'u (recorded)'
 hcopy out/thesis/ch6_$tag.svg
+ch6_oe $tag y[m]
 ident ls dcmotor ur -> y[m] fix a2
 END

@@ -4,7 +4,8 @@
 " sigma rad held over each sample (noise), written with the recorded
 " control signal to out/thesis/ch6_measured.csv; then, as for a real
 " measurement, `syst meas=FILE` imports it, a simulation over its time at
-" its sample interval stores its rows, and `ident ls` fits them.
+" its sample interval stores its rows, and `ident ls` fits them, then
+" `ident oe` from its estimates (ch6_oe).
 MACRO ch6_import sigma: 0.001 seed: 6
 syst m=dcmotor c=dsc1 sq=square nz=noise ch6_record ch6_sensor ch6_noisy
 par amplitude[sq]: 2
@@ -30,5 +31,6 @@ split 2 1 2
 plot y_error
 axes h 't [s]' v 'y - y_model [rad]'
 hcopy out/thesis/ch6_import.svg
+ch6_oe import ym
 ident ls dcmotor um -> ym fix a2
 END

@@ -28,12 +28,14 @@ namespace fs = std::filesystem;
 
 struct Fit {
   std::array<double, 5> theta{};
+  std::array<double, 5> standard_error{};
   double open_loop_rms = NAN;
 };
 
-// Per case (its tag), the five-parameter fit then the fit with a2 = 0.
+// Per case (its tag), the five-parameter fit, the output-error fit started
+// from it (ch6_oe), then the least-squares fit with a2 = 0.
 struct Case {
-  Fit free, a2_fixed;
+  Fit free, oe, a2_fixed;
 };
 
 std::map<std::string, Case> run_chapter6(fs::path& work) {
@@ -51,6 +53,7 @@ std::map<std::string, Case> run_chapter6(fs::path& work) {
   std::map<std::string, Case> cases;
   std::string tag = "";
   int fit = -1;
+  bool oe = false;
   std::istringstream lines(text.str());
   const char* names[] = {"a0", "a1", "a2", "f1", "f2"};
   for (std::string line; std::getline(lines, line);) {
@@ -62,10 +65,17 @@ std::map<std::string, Case> run_chapter6(fs::path& work) {
       fit = -1;
     } else if (line.rfind("ident least squares", 0) == 0) {
       ++fit;
+      oe = false;
+    } else if (line.rfind("ident output error", 0) == 0) {
+      oe = true;
     } else if (!tag.empty() && fit >= 0 && fit < 2) {
-      Fit& f = fit == 0 ? cases[tag].free : cases[tag].a2_fixed;
-      for (int j = 0; j < 5; ++j)
-        if (line.rfind(std::string("  ") + names[j] + " ", 0) == 0) f.theta[static_cast<size_t>(j)] = std::strtod(line.c_str() + 4, nullptr);
+      Fit& f = oe ? cases[tag].oe : fit == 0 ? cases[tag].free : cases[tag].a2_fixed;
+      for (size_t j = 0; j < 5; ++j)
+        if (line.rfind(std::string("  ") + names[j] + " ", 0) == 0) {
+          char* end = nullptr;
+          f.theta[j] = std::strtod(line.c_str() + 4, &end);
+          f.standard_error[j] = std::strtod(end, nullptr);  // 0 for "(fixed)"
+        }
       if (const size_t at = line.find("y_model rms "); line.rfind("open loop", 0) == 0 && at != std::string::npos)
         f.open_loop_rms = std::strtod(line.c_str() + at + 12, nullptr);
     }
@@ -75,7 +85,9 @@ std::map<std::string, Case> run_chapter6(fs::path& work) {
 
 void expect_estimates(const Fit& f, std::array<double, 5> pinned, double rms, const std::string& what) {
   for (size_t j = 0; j < 5; ++j) EXPECT_NEAR(f.theta[j], pinned[j], 1e-6 * std::fabs(pinned[j]) + 1e-12) << what << " " << j;
-  EXPECT_NEAR(f.open_loop_rms, rms, 5e-3 * rms) << what;
+  if (!std::isnan(rms)) {
+    EXPECT_NEAR(f.open_loop_rms, rms, 5e-3 * rms) << what;
+  }
 }
 
 TEST(ThesisScripts, Chapter6EstimatesPerCase) {
@@ -121,6 +133,22 @@ TEST(ThesisScripts, Chapter6EstimatesPerCase) {
   // Long sticking: a2 ten times too large, and fixing it at 0 helps.
   EXPECT_GT(c.at("stick").free.theta[2], 5 * truth[2]);
   EXPECT_LT(c.at("stick").a2_fixed.open_loop_rms, c.at("stick").free.open_loop_rms);
+
+  // The output-error fits from those estimates: the model structure is the
+  // simulated motor's, so where the record is its drive they find the
+  // truth (to the solver's tolerance: the replay takes the record's steps);
+  // where the amplifier gave more than the record they cannot.
+  for (const char* tag : {"kp100", "kp200", "kp300", "stick"})
+    for (size_t j = 0; j < 5; ++j) EXPECT_NEAR(c.at(tag).oe.theta[j], truth[j], 1e-6 * truth[j]) << tag << " oe " << j;
+  // The motor whose a2 is 0 sits on the edge of dcmotor's range (a2 >= 0).
+  expect_estimates(c.at("a2zero").oe, {0.7999944, 2.99804, 1.682364e-06, 26.03043, 10.03163}, NAN, "a2zero oe");
+  expect_estimates(c.at("amp100").oe, {0.7722419, 2.708428, 0.2566421, 27.32359, 11.17753}, NAN, "amp100 oe");
+  expect_estimates(c.at("amp200").oe, {0.7682506, 2.871087, 0.6338074, 25.50344, 9.790103}, NAN, "amp200 oe");
+  expect_estimates(c.at("amp300").oe, {0.7618566, 2.686985, 0.4541605, 28.49979, 12.71816}, NAN, "amp300 oe");
+  expect_estimates(c.at("import").oe, {0.8000207, 2.999978, 0.4999784, 25.99998, 9.999824}, NAN, "import oe");
+  // With noise, the truth within the 95 % intervals the fit reports.
+  for (size_t j = 0; j < 5; ++j)
+    EXPECT_LT(std::fabs(c.at("import").oe.theta[j] - truth[j]), 1.96 * c.at("import").oe.standard_error[j]) << j;
   for (const char* f : {"ch6_kp100.svg", "ch6_kp300.csv", "ch6_amp300.svg", "ch6_stick.svg", "ch6_measured.csv",
                         "ch6_import.svg"})
     EXPECT_TRUE(fs::exists(work / "out/thesis" / f)) << f;

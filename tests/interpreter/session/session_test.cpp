@@ -321,6 +321,19 @@ TEST_F(SessionCommands, WriteShowsValuesAndRefusesUnknownNames) {
   EXPECT_EQ(out(), "") << "nothing is written when an item fails";
 }
 
+TEST_F(SessionCommands, AMacroCallsArgumentTemplateIsFilledInWhereTheCallStands) {
+  // `inner run$i` inside `outer`: $i and $tag are the caller's, not the
+  // callee's (whose formal is also named tag).
+  write("inner.t", "MACRO inner tag\nwrite 'inner' tag out/$tag.csv\nEND\n");
+  write("outer.t", "MACRO outer tag\nlet i = 2\ninner run$i\ninner ${tag}_x\ninner '$tag y'\nEND\n");
+  ASSERT_TRUE(run("outer kp100")) << err();
+  EXPECT_EQ(out(), "inner run2 out/run2.csv\ninner kp100_x out/kp100_x.csv\ninner kp100 y out/kp100 y.csv\n");
+  write("bad.t", "MACRO bad\ninner $nosuch\nEND\n");
+  EXPECT_FALSE(run("bad"));
+  EXPECT_NE(err().find("bad.t:2:7: error: '$nosuch' names no macro argument or variable"), std::string::npos)
+      << err();
+}
+
 TEST_F(SessionCommands, StopEndsTheCommands) {
   write("decay.t", kDecay);
   ASSERT_TRUE(run("syst decay\nstop\nsimu 0 1"));
