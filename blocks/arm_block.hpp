@@ -26,7 +26,7 @@ namespace clyde::blocks {
 // The end point depends on the states only; qdd on the torques too. Three
 // units: the end point, the dynamics (qdd and the derivatives), and M and
 // Q, which only store points and what reads them need.
-class ArmBlock : public interp::Block {
+class ArmBlock : public interp::Cloneable<ArmBlock> {
  public:
   // `with_mq` adds M and Q as auxiliary variables. Without
   // `joint_parameters` the links keep the chain's values and a subclass sets

@@ -9,7 +9,7 @@
 namespace clyde::blocks {
 namespace {
 
-class ImportBlock final : public interp::Block {
+class ImportBlock final : public interp::Cloneable<ImportBlock> {
  public:
   ImportBlock(std::vector<std::string> names, std::vector<double> time,
               std::vector<std::vector<double>> columns)

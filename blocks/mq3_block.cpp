@@ -11,7 +11,7 @@ namespace clyde::blocks {
 
 namespace {
 
-class Mq3Block final : public interp::Block {
+class Mq3Block final : public interp::Cloneable<Mq3Block> {
  public:
   Mq3Block() : ws_(3) {
     const char* joint[] = {"waist", "shoulder", "elbow"};

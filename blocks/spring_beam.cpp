@@ -22,7 +22,7 @@ constexpr double kE = 200e9, kI = 0.01 * 0.01 * 0.01 * 0.02 / 12, kRho = 1.56, k
 }  // namespace
 
 SpringBeamBlock::SpringBeamBlock(int n, SpringRule rule)
-    : ArmBlock(spring_beam_chain(n, kE, kI, kRho, kL, kGravity, rule, 0), false, false),
+    : interp::Cloneable<SpringBeamBlock, ArmBlock>(spring_beam_chain(n, kE, kI, kRho, kL, kGravity, rule, 0), false, false),
       n_(n),
       rule_(rule) {
   // The beam's constants must be positive for its parts to have length,

@@ -19,7 +19,7 @@ namespace clyde::blocks {
 // for eq. 4-38a). It adds the auxiliary variables k (the spring stiffness)
 // and omega1 (the linearised first eigenfrequency, rad/s), both set at the
 // start of a run.
-class SpringBeamBlock final : public ArmBlock {
+class SpringBeamBlock final : public interp::Cloneable<SpringBeamBlock, ArmBlock> {
  public:
   SpringBeamBlock(int n, SpringRule rule);
   // The `syst` arguments: n (an integer from 1 to 4096, default 2), then `a`

@@ -29,6 +29,7 @@ clyde_room(clyde_compile ${I}/compile
                    compile/wiring.cpp compile/inputs.cpp compile/schedule.cpp
                    compile/rhs_marking.cpp compile/tapes.cpp compile/whens.cpp
                    compile/model_io.cpp compile/dual_tape.cpp compile/block_events.cpp
+                   compile/model_clone.cpp
            PUBLIC clyde_check clyde_ops clyde_system PRIVATE clyde_text)
 
 # ODE solvers behind one interface: SUNDIALS (CVODE, ARKODE), fixed-step RK.
@@ -41,7 +42,7 @@ clyde_room(clyde_solvers ${I}/solvers
 
 # A model run over time: the simulator, discrete events, results.
 clyde_room(clyde_run ${I}/run SOURCES run/simulator.cpp run/results.cpp run/non_finite.cpp run/jacobian.cpp
-                   run/tape_jacobian.cpp run/model_ode.cpp run/block_events.cpp
+                   run/tape_jacobian.cpp run/model_ode.cpp run/block_events.cpp run/sweep.cpp
            PUBLIC clyde_compile clyde_solvers clyde_lang clyde_text)
 
 # Analysis of results and models: the dominant frequency of a signal, and
@@ -81,7 +82,8 @@ clyde_room(clyde_session ${I}/session
                    session/commands/result_commands.cpp session/commands/plot_commands.cpp
                    session/commands/macro_commands.cpp session/commands/help_commands.cpp
                    session/commands/analysis_commands.cpp session/commands/ident_commands.cpp
-                   session/commands/dyngen_commands.cpp
+                   session/commands/dyngen_commands.cpp session/commands/sweep_commands.cpp
+                   session/sweep.cpp
                    session/help_text.cpp session/progress_bar.cpp
                    ${CMAKE_CURRENT_BINARY_DIR}/help_text_data.cpp
            PUBLIC clyde_run clyde_plot clyde_lang

@@ -4,5 +4,5 @@ find_package(Threads REQUIRED)
 clyde_room(clyde_lang lang
   SOURCES source.cpp diagnostics.cpp edit_distance.cpp ast.cpp grammar_common.cpp x3_ast.cpp
           expression_grammar.cpp system_grammar.cpp command_grammar.cpp
-          command_forms_grammar.cpp argument_grammar.cpp
+          command_forms_grammar.cpp argument_grammar.cpp number_table.cpp
   PUBLIC Boost::headers PRIVATE Threads::Threads)

@@ -139,6 +139,13 @@ if(CLYDE_BENCH)
   target_link_libraries(linearize_bench PRIVATE clyde_session clyde_analysis clyde_blocks benchmark::benchmark)
   add_test(NAME bench.linearize COMMAND linearize_bench --benchmark_min_time=0.01)
   set_tests_properties(bench.linearize PROPERTIES LABELS bench)
+  # Sweeps: 1000 runs of the three-link arm on 2 threads against 1, and the
+  # per-run overhead of a sweep beyond the simulations (a trivial model).
+  add_executable(sweep_bench bench/sweep_bench.cpp)
+  target_link_libraries(sweep_bench PRIVATE clyde_session benchmark::benchmark)
+  target_compile_definitions(sweep_bench PRIVATE CLYDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME bench.sweep COMMAND sweep_bench --benchmark_min_time=0.01)
+  set_tests_properties(bench.sweep PROPERTIES LABELS bench)
   # Fails when set-up or disp grows faster than linearly in the model.
   add_executable(model_size_bench bench/model_size_bench.cpp blocks/support/random_chain.cpp)
   target_link_libraries(model_size_bench PRIVATE clyde_session clyde_blocks clyde_test_tree

@@ -13,7 +13,7 @@
 
 namespace clyde::blocks::beam {
 
-class BeamExactBlock final : public LinearBeamBlock {
+class BeamExactBlock final : public interp::Cloneable<BeamExactBlock, LinearBeamBlock> {
  public:
   explicit BeamExactBlock(int modes);
   static std::unique_ptr<interp::Block> make(const std::vector<std::string>& args, std::string& error);

@@ -11,7 +11,7 @@
 
 namespace clyde::blocks::beam {
 
-class BeamModalBlock final : public LinearBeamBlock {
+class BeamModalBlock final : public interp::Cloneable<BeamModalBlock, LinearBeamBlock> {
  public:
   explicit BeamModalBlock(int modes);
   static std::unique_ptr<interp::Block> make(const std::vector<std::string>& args, std::string& error);

@@ -21,7 +21,7 @@ namespace clyde::blocks {
 //   parameters  EI, rho, L, I0, m, g (gravity along -Y0)
 //   auxiliaries omega1 (first flexible eigenfrequency at rest) and condD
 //               (the condition number of D at rest), set at the start.
-class BeamRitzBlock final : public interp::Block {
+class BeamRitzBlock final : public interp::Cloneable<BeamRitzBlock> {
  public:
   explicit BeamRitzBlock(int n);
   static std::unique_ptr<interp::Block> make(const std::vector<std::string>& args,

@@ -29,7 +29,7 @@ enum class StiffnessRule { Eq4_38, Eq4_38a, Given };
 //               (each spring's damper is eta k); k with the rule Given
 //   auxiliaries omega1 (first flexible eigenfrequency, linearised about the
 //               straight pose), k unless given; set at the start.
-class BeamSpringsBlock final : public interp::Block {
+class BeamSpringsBlock final : public interp::Cloneable<BeamSpringsBlock> {
  public:
   BeamSpringsBlock(int n, StiffnessRule rule);
   static std::unique_ptr<interp::Block> make(const std::vector<std::string>& args,

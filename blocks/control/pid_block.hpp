@@ -35,7 +35,7 @@ struct PidDefaults {
   double umin = -1e12, umax = 1e12;  // no limit in practice
 };
 
-class PidBlock final : public interp::Block {
+class PidBlock final : public interp::Cloneable<PidBlock> {
  public:
   explicit PidBlock(const PidDefaults& defaults);
   void evaluate(int, interp::BlockValues&) override {}

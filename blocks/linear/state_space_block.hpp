@@ -13,7 +13,7 @@
 
 namespace clyde::blocks {
 
-class StateSpaceBlock final : public interp::Block {
+class StateSpaceBlock final : public interp::Cloneable<StateSpaceBlock> {
  public:
   // The matrices must fit (A n x n, B n x m, C p x n, D p x m, m and p >= 1).
   explicit StateSpaceBlock(interp::StateSpace ss);

@@ -19,7 +19,7 @@
 
 namespace clyde::blocks {
 
-class DcMotorBlock final : public interp::Block {
+class DcMotorBlock final : public interp::Cloneable<DcMotorBlock> {
  public:
   DcMotorBlock();
   static std::unique_ptr<interp::Block> make(const std::vector<std::string>& args, std::string& error);

@@ -11,7 +11,7 @@
 namespace clyde::blocks::sources {
 namespace {
 
-class PrbsBlock final : public interp::Block {
+class PrbsBlock final : public interp::Cloneable<PrbsBlock> {
  public:
   PrbsBlock() {
     amplitude_ = declare_parameter({.name = "amplitude", .value = 1, .doc = "the swing either side of offset"});

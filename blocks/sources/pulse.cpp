@@ -7,7 +7,7 @@
 namespace clyde::blocks::sources {
 namespace {
 
-class PulseBlock final : public interp::Block {
+class PulseBlock final : public interp::Cloneable<PulseBlock> {
  public:
   PulseBlock() {
     amplitude_ = declare_parameter({.name = "amplitude", .value = 1, .doc = "the height of each pulse"});

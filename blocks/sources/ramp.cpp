@@ -8,7 +8,7 @@
 namespace clyde::blocks::sources {
 namespace {
 
-class RampBlock final : public interp::Block {
+class RampBlock final : public interp::Cloneable<RampBlock> {
  public:
   RampBlock() {
     slope_ = declare_parameter({.name = "slope", .unit = "1/s", .value = 1,

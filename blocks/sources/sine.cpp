@@ -8,7 +8,7 @@
 namespace clyde::blocks::sources {
 namespace {
 
-class SineBlock final : public interp::Block {
+class SineBlock final : public interp::Cloneable<SineBlock> {
  public:
   SineBlock() {
     amplitude_ = declare_parameter({.name = "amplitude", .value = 1, .doc = "the peak value about offset"});

@@ -6,7 +6,7 @@
 namespace clyde::blocks::sources {
 namespace {
 
-class SquareBlock final : public interp::Block {
+class SquareBlock final : public interp::Cloneable<SquareBlock> {
  public:
   SquareBlock() {
     amplitude_ = declare_parameter({.name = "amplitude", .value = 1, .doc = "the swing either side of offset"});

@@ -7,7 +7,7 @@
 namespace clyde::blocks::sources {
 namespace {
 
-class StepBlock final : public interp::Block {
+class StepBlock final : public interp::Cloneable<StepBlock> {
  public:
   StepBlock() {
     amplitude_ = declare_parameter({.name = "amplitude", .value = 1, .doc = "the height of the step"});

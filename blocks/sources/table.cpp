@@ -12,7 +12,7 @@ namespace {
 
 enum class Hold { Zero, Linear };
 
-class TableBlock final : public interp::Block {
+class TableBlock final : public interp::Cloneable<TableBlock> {
  public:
   TableBlock(Hold hold, std::string column, std::vector<double> time, std::vector<double> value)
       : hold_(hold), time_(std::move(time)), value_(std::move(value)) {

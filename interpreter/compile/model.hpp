@@ -128,6 +128,13 @@ class Model {
   static std::shared_ptr<const Model> assemble(std::vector<CheckedSystemPtr> systems,
                                                Diagnostics& diags);
 
+  // The same model with clones of its native blocks (Block::clone), which
+  // are the only part of a model a run changes (what their on_start
+  // derives, sampled blocks' memory): the clone runs in another thread at
+  // the same time as this model. Nothing is parsed or compiled again; the
+  // tables and tapes are copied as they are (model_clone.cpp).
+  std::shared_ptr<const Model> clone() const;
+
   const std::vector<CheckedSystemPtr>& systems() const { return systems_; }
   const std::vector<ModelVariable>& variables() const { return variables_; }
   const std::vector<Statement>& statements() const { return statements_; }

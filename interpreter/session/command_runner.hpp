@@ -40,6 +40,8 @@ class CommandRunner {
   void get();
   // commands/run_commands.cpp
   void simu();
+  // commands/sweep_commands.cpp
+  void sweep();
   // commands/result_commands.cpp
   void disp();
   void export_results();

@@ -15,6 +15,9 @@ const std::vector<CommandInfo>& command_table() {
       {"simu", "simu [T0 T1 [DT] | cont T2 [DT]]",
        "simulate from T0 to T1 storing every DT; alone, repeat; cont, go on from the last state",
        &CommandRunner::simu},
+      {"sweep", "sweep NAME FROM TO COUNT ... | file FILE.csv -> OUTPUT ... [simu T0 T1 [DT]] [jobs N]",
+       "run the model over a grid or list of parameter and initial values, on every core",
+       &CommandRunner::sweep},
       {"algor", "algor [METHOD [H]]",
        "choose the integration method: dopri45 rkf45 adams bdf (variable step, H = largest step) "
        "or rk4 euler (fixed step H)",

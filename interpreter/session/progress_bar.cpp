@@ -9,8 +9,8 @@ namespace clyde::interp {
 
 using Clock = std::chrono::steady_clock;
 
-ProgressBar::ProgressBar(double t0, double t1)
-    : t0_(t0), t1_(t1), terminal_(isatty(STDERR_FILENO) != 0), start_(Clock::now()), last_(start_) {}
+ProgressBar::ProgressBar(double t0, double t1, const char* what)
+    : t0_(t0), t1_(t1), what_(what), terminal_(isatty(STDERR_FILENO) != 0), start_(Clock::now()), last_(start_) {}
 
 ProgressBar::~ProgressBar() {
   if (shown_) std::fprintf(stderr, "\r%72s\r", "");
@@ -28,7 +28,7 @@ void ProgressBar::update(double t) {
   std::string bar(static_cast<size_t>(filled), '=');
   bar.resize(width, ' ');
   const double left = done > 0 ? elapsed * (1 - done) / done : 0;
-  std::fprintf(stderr, "\r[%s] t = %-10.4g %5.1f s, %5.1f s left ", bar.c_str(), t, elapsed, left);
+  std::fprintf(stderr, "\r[%s] %s = %-10.4g %5.1f s, %5.1f s left ", bar.c_str(), what_, t, elapsed, left);
   std::fflush(stderr);
 }
 

@@ -150,9 +150,14 @@ std::shared_ptr<const Results> Session::simulate(const RunRequest& request,
 }
 
 std::shared_ptr<const Results> Session::keep(Results r) {
+  return keep(std::move(r), parameters_, initial_values_);
+}
+
+std::shared_ptr<const Results> Session::keep(Results r, const Overrides& parameters,
+                                             const Overrides& initial_values) {
   const Model& m = *model_;
   r.number = ++run_count_;
-  for (const auto* set : {&parameters_, &initial_values_})
+  for (const auto* set : {&parameters, &initial_values})
     for (const auto& [var, value] : *set)
       if (value != m.variables()[var].default_value)
         r.changed.push_back(m.display_name(var) + " = " + format_number(value, kChangedDigits));

@@ -45,6 +45,8 @@ class Model;
 struct LinearAnalysis;  // linear_analysis.hpp
 struct Identification;  // interpreter/ident/identification.hpp
 struct CheckedSystem;
+struct SweepRequest;   // sweep.hpp
+struct SweepOutcome;
 using ModelPtr = std::shared_ptr<const Model>;
 using CheckedSystemPtr = std::shared_ptr<const CheckedSystem>;
 
@@ -164,6 +166,15 @@ class Session {
   // run: numbered, labelled with the model and the settings as a
   // simulation is, so that plot, export and disp runs see it.
   std::shared_ptr<const Results> keep(Results r);
+  // Runs the model once a point of `request` (there must be a model), on
+  // request.jobs threads, each point from the present settings with the
+  // point's values over them, and keeps the table of outputs as the latest
+  // run, after the points' runs when request.keep_runs (those that made a
+  // step, in grid order). The settings, run_state() and last_request() stay
+  // as they were. An interrupt stops it, keeping the points that finished.
+  // `progress` is called with the points finished and their total.
+  SweepOutcome sweep(const SweepRequest& request,
+                     const std::function<void(size_t, size_t)>& progress = {});
   const Results* results() const { return runs_.empty() ? nullptr : runs_.back().results.get(); }
   const std::deque<StoredRun>& runs() const { return runs_; }
 
@@ -231,6 +242,9 @@ class Session {
   std::optional<double> name_value_at(size_t level, const ast::Ref& ref, const SourcePtr& src,
                                       Diagnostics& diags);
   void report(const Diagnostics& diags);
+  // keep() with the settings the run was made with.
+  std::shared_ptr<const Results> keep(Results r, const Overrides& parameters,
+                                      const Overrides& initial_values);
 
   std::ostream& out_;
   std::ostream& err_;

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <string>
 #include <utility>
 #include <string_view>
@@ -72,6 +73,13 @@ class Block {
   std::string start(BlockValues& values);
   // Computes unit `unit`: reads its inputs from `values`, writes its outputs.
   virtual void evaluate(int unit, BlockValues& values) = 0;
+
+  // A copy with its own per-run state (what on_start derived, a sampled
+  // block's memory, scratch space), so that a clone of the model runs in
+  // another thread (Model::clone). Derive through Cloneable below rather
+  // than writing it: the copy constructor is then the clone, and a block
+  // whose members are values is cloned right without a line of its own.
+  virtual std::unique_ptr<Block> clone() const = 0;
 
   // A block that knows its transfer function exactly returns it (valid for
   // the parameters of its last start()); others return null and are
@@ -137,6 +145,19 @@ class Block {
   std::vector<BlockVariable> variables_;
   std::vector<BlockUnit> units_;
   std::vector<char> on_all_inputs_;  // per variable: an output declared without depends_on
+};
+
+// Derive a block as `class Motor final : public Cloneable<Motor>` (or
+// `Cloneable<SpringBeam, ArmBlock>` under another block): clone() copies the
+// most derived class. A block holding pointers into itself or shared mutable
+// state must give it a copy constructor that makes the copy independent.
+template <class Derived, class Base = Block>
+class Cloneable : public Base {
+ public:
+  using Base::Base;
+  std::unique_ptr<Block> clone() const override {
+    return std::make_unique<Derived>(static_cast<const Derived&>(*this));
+  }
 };
 
 // Ways a block's declarations contradict themselves: an output, derivative,

@@ -179,7 +179,7 @@ class KnownResponse final : public interp::AnalyticResponse {
   int u_, y_;
 };
 
-class KnownBlock final : public interp::Block {
+class KnownBlock final : public interp::Cloneable<KnownBlock> {
  public:
   KnownBlock() {
     u_ = declare_input({.name = "u", .value = 0, .doc = "input"});
@@ -188,7 +188,7 @@ class KnownBlock final : public interp::Block {
     y_ = declare_output({.name = "y", .depends_on = interp::no_inputs()});
     out_unit_ = declare_unit({y_});
     declare_unit({derivative_of(a_), derivative_of(b_)});
-    response_ = std::make_unique<KnownResponse>(u_, y_);
+    response_ = std::make_shared<KnownResponse>(u_, y_);
     last = response_.get();
   }
   void evaluate(int unit, interp::BlockValues& v) override {
@@ -205,7 +205,7 @@ class KnownBlock final : public interp::Block {
 
  private:
   int u_, a_, b_, y_, out_unit_;
-  std::unique_ptr<KnownResponse> response_;
+  std::shared_ptr<KnownResponse> response_;  // shared by clones: it holds no run state
 };
 
 TEST_F(AnalysisCommands, ABlockKnowingItsTransferFunctionAnswersFromIt) {

@@ -14,7 +14,7 @@ using interp::BlockValues;
 
 // x' = -k x, and the auxiliary a = x^2 in a unit of its own; counts how
 // often each unit runs.
-class Squarer final : public interp::Block {
+class Squarer final : public interp::Cloneable<Squarer> {
  public:
   Squarer() {
     k_ = declare_parameter({.name = "k", .value = 1, .doc = "rate"});

@@ -17,7 +17,7 @@ using interp::BlockEvent;
 using interp::BlockValues;
 
 // Holds its input u, sampled every h, in the discrete output `held`.
-class Hold final : public interp::Block {
+class Hold final : public interp::Cloneable<Hold> {
  public:
   Hold() {
     h_ = declare_parameter({.name = "h", .unit = "s", .value = 0.1, .above = 0, .doc = "period"});
@@ -49,7 +49,7 @@ class Hold final : public interp::Block {
 // x' = -x in mode 1 until x = 1/2 (t = ln 2), where on_event resets x to 0
 // and sets mode 0: x' = 1 until x = 1/2 again (t = ln 2 + 1/2), then mode
 // 2: x' = 0.
-class Flip final : public interp::Block {
+class Flip final : public interp::Cloneable<Flip> {
  public:
   Flip() {
     x_ = declare_state({.name = "x", .value = 1, .doc = "the state", .derivative = "dx"});
@@ -85,7 +85,7 @@ class Flip final : public interp::Block {
 };
 
 // Toggles its mode at every event once t has passed 1/2: never settles.
-class Restless final : public interp::Block {
+class Restless final : public interp::Cloneable<Restless> {
  public:
   Restless() {
     t_ = declare_time();

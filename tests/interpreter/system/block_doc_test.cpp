@@ -11,7 +11,7 @@ namespace {
 using interp::BlockValues;
 
 // Two joints' worth of numbered variables, and one of a kind.
-class Pair final : public interp::Block {
+class Pair final : public interp::Cloneable<Pair> {
  public:
   Pair() {
     for (int i = 1; i <= 2; ++i) {

@@ -10,7 +10,7 @@ namespace {
 using interp::BlockValues;
 
 // y' = k u, output y (no feedthrough): the test's integrator.
-class Integrator final : public interp::Block {
+class Integrator final : public interp::Cloneable<Integrator> {
  public:
   Integrator() {
     u_ = declare_input({.name = "u", .value = 0, .doc = "input"});
@@ -31,7 +31,7 @@ class Integrator final : public interp::Block {
 };
 
 // z = 2 w (direct feedthrough).
-class Doubler final : public interp::Block {
+class Doubler final : public interp::Cloneable<Doubler> {
  public:
   Doubler() {
     w_ = declare_input({.name = "w", .doc = "input"});

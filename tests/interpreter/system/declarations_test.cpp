@@ -16,7 +16,7 @@ using interp::BlockValues;
 
 // Two inputs, one output fed through from `a` only, one from neither, a
 // state, and an integer parameter.
-class Shape final : public interp::Block {
+class Shape final : public interp::Cloneable<Shape> {
  public:
   explicit Shape(bool mix = false) {
     a_ = declare_input({.name = "a", .unit = "V", .value = 1.5, .doc = "first"});
@@ -78,7 +78,7 @@ TEST(Declarations, UnitsReadTheInputsTheirOutputsDependOn) {
   EXPECT_TRUE(interp::declaration_problems(s).empty());
 }
 
-class Forgetful final : public interp::Block {
+class Forgetful final : public interp::Cloneable<Forgetful> {
  public:
   Forgetful() {
     declare_input({.name = "u"});
