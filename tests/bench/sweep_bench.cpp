@@ -65,6 +65,12 @@ void BM_ArmSweep(benchmark::State& st) {
 }
 BENCHMARK(BM_ArmSweep)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// One clone of the parsed arm's model (a sweep makes one a thread).
+void BM_ArmClone(benchmark::State& st) {
+  for (auto _ : st) benchmark::DoNotOptimize(arm().session.model()->clone());
+}
+BENCHMARK(BM_ArmClone)->Unit(benchmark::kMicrosecond);
+
 // A decay over [0, 1] stored at its two ends: a few steps, so that what a
 // sweep adds to each run shows.
 struct Decay {
