@@ -22,7 +22,7 @@ uint64_t mix(uint64_t z) {
 // 53 random bits as a double in (0, 1): never 0, so the logarithm is finite.
 double open_unit(uint64_t bits) { return (static_cast<double>(bits >> 11) + 0.5) * 0x1.0p-53; }
 
-class NoiseBlock final : public interp::Block {
+class NoiseBlock final : public interp::Cloneable<NoiseBlock> {
  public:
   NoiseBlock() {
     sigma_ = declare_parameter({.name = "sigma", .value = 1, .min = 0, .doc = "the standard deviation"});
