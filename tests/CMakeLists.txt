@@ -82,6 +82,11 @@ if(CLYDE_BENCH)
   add_executable(dyngen_bench bench/dyngen_bench.cpp)
   target_link_libraries(dyngen_bench PRIVATE clyde_blocks_dyngen benchmark::benchmark)
   target_compile_definitions(dyngen_bench PRIVATE CLYDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # dyngen ritz N's generation time and expression size, n = 2..8.
+  add_executable(ritz_bench bench/ritz_bench.cpp)
+  target_link_libraries(ritz_bench PRIVATE clyde_blocks_dyngen benchmark::benchmark)
+  add_test(NAME bench.ritz COMMAND ritz_bench --benchmark_min_time=0.01)
+  set_tests_properties(bench.ritz PROPERTIES LABELS bench)
   # dyngen's generated C++ against the arm block's CRBA + RNEA and ABA.
   add_executable(dyngen_cpp_bench bench/dyngen_cpp_bench.cpp blocks/support/random_chain.cpp)
   target_link_libraries(dyngen_cpp_bench PRIVATE clyde_dyngen_generated clyde_blocks_dyngen

@@ -31,6 +31,7 @@ void on_interrupt(int sig) {
 void usage(std::ostream& o) {
   o << "usage: clyde [FILE.t ...] [-e COMMAND ...]\n"
        "       clyde dyngen FILE [ne|le] [text|latex|system FILE.t|motion FILE.t|cpp FILE.cpp]\n"
+       "       clyde dyngen ritz N [horizontal] [text|latex|system FILE.t|motion FILE.t]\n"
        "  FILE.t      run a command file (or the macro it defines)\n"
        "  -e COMMAND  run one command line (may be repeated)\n"
        "  with neither, commands are read from stdin (a prompt on a terminal)\n"

@@ -90,7 +90,8 @@ const std::vector<CommandInfo>& command_table() {
       {"label", "label NAME", "a place GOTO can jump to", nullptr},
       {"dyngen", "dyngen FILE [ne|le] [text|latex|system FILE.t|motion FILE.t|cpp FILE.cpp]",
        "derive an arm's M(q) and Q(q, q') symbolically (Newton-Euler or Lagrange-Euler) from a "
-       "table whose entries may be names; print them or write a system",
+       "table whose entries may be names, or (dyngen ritz N) the Ritz-Kantorovitch flexible "
+       "link; print them or write a system",
        &CommandRunner::dyngen},
       {"help", "help [COMMAND]", "describe the commands", &CommandRunner::help},
       {"stop", "stop", "leave Clyde", &CommandRunner::stop},

@@ -10,6 +10,7 @@
 #include "blocks/arm/symbolic/derive.hpp"
 #include "blocks/arm/symbolic/emit.hpp"
 #include "blocks/arm/symbolic/emit_cpp.hpp"
+#include "blocks/arm/symbolic/ritz_emit.hpp"
 #include "blocks/arm/symbolic/symbolic_table.hpp"
 #include "blocks/arm/table_lines.hpp"
 
@@ -41,7 +42,31 @@ std::optional<interp::ToolError> run(std::string_view args, std::ostream& out) {
                              args.size(), 1};
   std::size_t k = 1;
   Method method = Method::NewtonEuler;
-  if (k < w.size() && (w[k].text == "ne" || w[k].text == "le")) {
+  // `dyngen ritz N [horizontal]`: thesis section 4.4's flexible link instead
+  // of a table (ritz_derive.hpp), by Lagrange-Euler only, as the thesis did.
+  const bool ritz = w[0].text == "ritz";
+  int ritz_n = 0;
+  RitzGravity ritz_gravity = RitzGravity::AlongX0;
+  if (ritz) {
+    if (k >= w.size())
+      return interp::ToolError{"expected the number of coordinates after 'ritz' (2 to 12): dyngen ritz N", args.size(), 1};
+    const std::string& t = w[k].text;
+    const bool digits = !t.empty() && t.size() <= 2 &&
+                        std::all_of(t.begin(), t.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
+    ritz_n = digits ? std::stoi(t) : 0;
+    if (ritz_n < 2 || ritz_n > 12)
+      return at(w[k], "expected the number of coordinates, theta and q2..qN, from 2 to 12, found '" + t + "'");
+    ++k;
+    if (k < w.size() && w[k].text == "horizontal") {
+      ritz_gravity = RitzGravity::AlongMinusY0;
+      ++k;
+    }
+    method = Method::LagrangeEuler;
+    if (k < w.size() && w[k].text == "le") ++k;
+    else if (k < w.size() && w[k].text == "ne")
+      return at(w[k], "the Ritz link is derived by Lagrange-Euler only (from its energies)");
+  }
+  if (!ritz && k < w.size() && (w[k].text == "ne" || w[k].text == "le")) {
     method = w[k].text == "ne" ? Method::NewtonEuler : Method::LagrangeEuler;
     ++k;
   }
@@ -58,6 +83,7 @@ std::optional<interp::ToolError> run(std::string_view args, std::ostream& out) {
       return at(w[k], "expected ne, le, text, latex, system FILE.t, motion FILE.t or cpp FILE.cpp, found '" +
                           o + "'");
     ++k;
+    if (ritz && output == Output::Cpp) return at(w[k - 1], "dyngen ritz writes text, latex, system or motion");
     if (output == Output::System || output == Output::Motion) {
       if (k >= w.size())
         return interp::ToolError{"expected the system file to write after '" + o + "'", args.size(), 1};
@@ -82,13 +108,23 @@ std::optional<interp::ToolError> run(std::string_view args, std::ostream& out) {
   }
   if (k < w.size()) return at(w[k], "unexpected '" + w[k].text + "'");
 
-  const SymTable table = read_sym_table(w[0].text);
-  if (!table.ok()) {
-    std::string all;
-    for (const std::string& e : table.errors) all += (all.empty() ? "" : "\n") + e;
-    return at(w[0], all);
+  SymTable table;
+  std::string source = w[0].text;
+  Dynamics d;
+  if (ritz) {
+    table.chain = ritz_parameters();
+    d = ritz_as_dynamics(derive_ritz(ritz_n, ritz_gravity));
+    source = "thesis section 4.4 (Ritz-Kantorovitch link, n = " + std::to_string(ritz_n) +
+             (ritz_gravity == RitzGravity::AlongX0 ? ", gravity along +X0" : ", gravity along -Y0") + ")";
+  } else {
+    table = read_sym_table(w[0].text);
+    if (!table.ok()) {
+      std::string all;
+      for (const std::string& e : table.errors) all += (all.empty() ? "" : "\n") + e;
+      return at(w[0], all);
+    }
+    d = derive(table.chain, method);
   }
-  const Dynamics d = derive(table.chain, method);
   if (output == Output::Cpp) {
     std::ostringstream text;
     const std::string name = std::filesystem::path(target).stem().string();
@@ -104,13 +140,14 @@ std::optional<interp::ToolError> run(std::string_view args, std::ostream& out) {
     std::ostringstream text;
     const std::string name = std::filesystem::path(target).stem().string();
     const std::string problem =
-        output == Output::System ? write_system(table.chain, d, method, name, w[0].text, text)
-                                 : write_motion_system(table.chain, d, method, name, w[0].text, text);
+        output == Output::System ? write_system(table.chain, d, method, name, source, text)
+                                 : write_motion_system(table.chain, d, method, name, source, text);
     if (!problem.empty()) return at(w[0], problem);
     std::ofstream file(target, std::ios::binary);
     if (!(file << text.str()))
       return at(w[k - 1], "cannot write '" + target + "'");
-    out << "wrote " << target << ": CONTINUOUS SYSTEM " << name << ", " << d.n << " joints, ";
+    out << "wrote " << target << ": CONTINUOUS SYSTEM " << name << ", " << d.n
+        << (ritz ? " coordinates, " : " joints, ");
     if (output == Output::System)
       out << "outputs M11..M" << d.n << d.n << " and Q1..Q" << d.n << '\n';
     else
@@ -126,9 +163,10 @@ std::optional<interp::ToolError> run(std::string_view args, std::ostream& out) {
 
 interp::ToolType dyngen_tool() {
   return {.name = "dyngen",
-          .usage = "dyngen FILE [ne|le] [text|latex|system FILE.t|motion FILE.t|cpp FILE.cpp]",
+          .usage = "dyngen FILE [ne|le] [text|latex|system FILE.t|motion FILE.t|cpp FILE.cpp] | "
+                   "dyngen ritz N [horizontal] [text|latex|system FILE.t|motion FILE.t]",
           .summary = "derive an arm's M(q) and Q(q, q') symbolically from a table whose entries may "
-                     "be names",
+                     "be names, or the Ritz-Kantorovitch flexible link of order N",
           .run = &run};
 }
 
