@@ -87,6 +87,22 @@ class SessionTest(unittest.TestCase):
         for k in serial:
             np.testing.assert_array_equal(serial[k], threaded[k])
 
+    def test_a_sweep_gives_bit_for_bit_the_runs_made_one_by_one(self):
+        # The prompt's sweep on two threads, its table read as arrays, against
+        # par and simu point by point; a grid of a parameter and a state.
+        self.s.run("error 1e-10")
+        self.s.run("sweep k 1 3 5 x 0.5 1 3 -> x simu 0 2 0.01 jobs 2")
+        table = self.s.latest
+        self.assertEqual(table.names, ["k", "x", "x_end", "x_min", "x_max"])
+        self.assertEqual(len(table), 15)
+        for i, (k, x0) in enumerate(zip(table["k"], table["x"])):
+            self.s.par(k=float(k))
+            self.s.init(x=float(x0))
+            r = self.s.simu(0, 2, 0.01)
+            self.assertEqual(r["x"][-1], table["x_end"][i])
+            self.assertEqual(r["x"].min(), table["x_min"][i])
+        np.testing.assert_array_equal(table["k"], np.repeat(np.linspace(1, 3, 5), 3))
+
 
 if __name__ == "__main__":
     unittest.main()
