@@ -58,6 +58,10 @@ class CommandRunner {
   void ident();
   // commands/ident_oe_commands.cpp: `ident oe ...`, and `ident` after one
   void ident_oe();
+  // The data an identification fits: the latest simulation, or the kept run
+  // that argument run_arg numbers; fails when there is none. Held by
+  // pointer: keeping the fit's run may drop the oldest.
+  std::shared_ptr<const Results> data_run(std::optional<size_t> run_arg);
   // commands/plot_commands.cpp
   void plot();
   void show();

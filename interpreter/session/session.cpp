@@ -132,12 +132,7 @@ std::shared_ptr<const Results> Session::simulate(const RunRequest& request,
   const Model& m = *model_;
   Simulator sim(m, settings_);
   if (progress) sim.progress = progress;
-  interrupt_ = false;
-  simulating_ = true;
-  struct Done {
-    std::atomic<bool>& flag;
-    ~Done() { flag = false; }
-  } done{simulating_};
+  const Simulating simulating(*this);
   // On a copy: a refused run must leave the state of the last kept run, which
   // `disp` shows and `simu cont` goes on from.
   RunState state = run_state_;

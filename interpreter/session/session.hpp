@@ -276,6 +276,21 @@ class Session {
   bool stopped_ = false;
   std::atomic<bool> interrupt_{false};
   std::atomic<bool> simulating_{false};
+  // For the length of a run or a sweep: simulating() true, and an interrupt
+  // from before it forgotten.
+  class Simulating {
+   public:
+    explicit Simulating(Session& s) : s_(s) {
+      s_.interrupt_ = false;
+      s_.simulating_ = true;
+    }
+    ~Simulating() { s_.simulating_ = false; }
+    Simulating(const Simulating&) = delete;
+    Simulating& operator=(const Simulating&) = delete;
+
+   private:
+    Session& s_;
+  };
 };
 
 }  // namespace clyde::interp

@@ -67,12 +67,7 @@ SweepOutcome Session::sweep(const SweepRequest& request,
   std::vector<std::optional<std::vector<double>>> rows(n);
   std::vector<std::optional<Results>> whole(n);
   std::vector<std::optional<Diagnostic>> failure(n);
-  interrupt_ = false;
-  simulating_ = true;
-  struct Done {
-    std::atomic<bool>& flag;
-    ~Done() { flag = false; }
-  } done{simulating_};
+  const Simulating simulating(*this);
   SweepOutcome out;
   out.threads = sweep_threads(request.jobs, n);
   out.finished = run_sweep(

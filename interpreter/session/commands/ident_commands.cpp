@@ -73,6 +73,30 @@ Hold hold_of(const std::string& word) {
 
 }  // namespace
 
+std::shared_ptr<const Results> CommandRunner::data_run(std::optional<size_t> run_arg) {
+  std::shared_ptr<const Results> r;
+  for (const StoredRun& run : s_.runs())
+    if (run.results->analysis.empty()) r = run.results;
+  if (run_arg) {
+    const double n = number(*run_arg);
+    r = nullptr;
+    for (const StoredRun& run : s_.runs())
+      if (run.number == n) r = run.results;
+    if (!r)
+      fail_arg(*run_arg, "no kept run numbered " + format_number(n) +
+                             (s_.runs().empty() ? std::string("; no run is kept")
+                                                : "; the kept runs are " + std::to_string(s_.runs().front().number) +
+                                                      " to " + std::to_string(s_.runs().back().number) +
+                                                      " (disp runs)"));
+  }
+  if (!r)
+    fail(cmd_.offset,
+         "no data: no simulation is kept (simu a model, or import FILE.csv and simu over its time "
+         "with its sample interval)",
+         cmd_.verb.length());
+  return r;
+}
+
 void CommandRunner::ident() {
   if (cmd_.args.empty() ? s_.identification() && s_.identification()->method == "output error"
                         : cmd_.args[0].kind == ast::CommandArg::Kind::Word && ast::lower(word(0)) == "oe")
@@ -162,26 +186,7 @@ void CommandRunner::ident() {
 
   // The data: the latest simulation (an imported file's is one: simu over
   // its time stores its columns), or the kept run `from` names.
-  const Results* r = nullptr;
-  for (const StoredRun& run : s_.runs())
-    if (run.results->analysis.empty()) r = run.results.get();
-  if (run_arg) {
-    const double n = number(*run_arg);
-    r = nullptr;
-    for (const StoredRun& run : s_.runs())
-      if (run.number == n) r = run.results.get();
-    if (!r)
-      fail_arg(*run_arg, "no kept run numbered " + format_number(n) +
-                             (s_.runs().empty() ? std::string("; no run is kept")
-                                                : "; the kept runs are " + std::to_string(s_.runs().front().number) +
-                                                      " to " + std::to_string(s_.runs().back().number) +
-                                                      " (disp runs)"));
-  }
-  if (!r)
-    fail(cmd_.offset,
-         "no data: no simulation is kept (simu a model, or import FILE.csv and simu over its time "
-         "with its sample interval)",
-         cmd_.verb.length());
+  const std::shared_ptr<const Results> r = data_run(run_arg);
   const size_t data_arg = run_arg.value_or(0);
   // A fit's run holds the data's u and y beside the model's, but fitting
   // them again would only repeat the fit of the run it came from.

@@ -136,26 +136,7 @@ void CommandRunner::ident_oe() {
 
   // The data: the latest simulation, or the kept run `from` names.
   // Held here: keeping the fit's run may drop the oldest.
-  std::shared_ptr<const Results> r;
-  for (const StoredRun& run : s_.runs())
-    if (run.results->analysis.empty()) r = run.results;
-  if (run_arg) {
-    const double n = number(*run_arg);
-    r = nullptr;
-    for (const StoredRun& run : s_.runs())
-      if (run.number == n) r = run.results;
-    if (!r)
-      fail_arg(*run_arg, "no kept run numbered " + format_number(n) +
-                             (s_.runs().empty() ? std::string("; no run is kept")
-                                                : "; the kept runs are " + std::to_string(s_.runs().front().number) +
-                                                      " to " + std::to_string(s_.runs().back().number) +
-                                                      " (disp runs)"));
-  }
-  if (!r)
-    fail(cmd_.offset,
-         "no data: no simulation is kept (simu a model, or import FILE.csv and simu over its time "
-         "with its sample interval)",
-         cmd_.verb.length());
+  const std::shared_ptr<const Results> r = data_run(run_arg);
   const size_t data_arg = run_arg.value_or(0);
   if (!r->analysis.empty() || r->log_x || r->points)
     fail_arg(data_arg, "run " + std::to_string(r->number) + " (" + r->analysis +
