@@ -71,9 +71,22 @@ endif()
 
 if(CLYDE_BENCH)
   find_package(benchmark REQUIRED)
+  # dyngen's system for the chapter 3 figures (scripts/thesis/three_link_sym.dh,
+  # `motion`), written at build time by the clyde binary for three_link_bench.
+  set(dyngen_systems_dir ${CMAKE_CURRENT_BINARY_DIR}/dyngen_systems)
+  add_custom_command(OUTPUT ${dyngen_systems_dir}/ThreeLinkGen.t
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${dyngen_systems_dir}
+    COMMAND $<TARGET_FILE:clyde> dyngen ${PROJECT_SOURCE_DIR}/scripts/thesis/three_link_sym.dh
+            motion ${dyngen_systems_dir}/ThreeLinkGen.t
+    DEPENDS clyde ${PROJECT_SOURCE_DIR}/scripts/thesis/three_link_sym.dh
+    COMMENT "dyngen scripts/thesis/three_link_sym.dh motion"
+    VERBATIM)
+  add_custom_target(dyngen_systems DEPENDS ${dyngen_systems_dir}/ThreeLinkGen.t)
   add_executable(three_link_bench bench/three_link_bench.cpp)
   target_link_libraries(three_link_bench PRIVATE clyde_session clyde_test_support benchmark::benchmark)
-  target_compile_definitions(three_link_bench PRIVATE CLYDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(three_link_bench PRIVATE CLYDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             CLYDE_DYNGEN_SYSTEMS="${dyngen_systems_dir}")
+  add_dependencies(three_link_bench dyngen_systems)
   # A short run in the test suite keeps the benchmark working; the figures
   # come from running it alone.
   add_test(NAME bench.three_link COMMAND three_link_bench --benchmark_min_time=0.01)
@@ -141,6 +154,13 @@ if(CLYDE_BENCH)
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/bench/three_link_instructions.sh
                    $<TARGET_FILE:three_link_bench> 1.1)
   set_tests_properties(bench.three_link_instructions PROPERTIES LABELS bench SKIP_RETURN_CODE 77)
+  # dyngen's ThreeLinkGen against the listings on Fig. 3.5, in instructions
+  # (callgrind): per right-hand side, per BDF run and per run at the
+  # figures' settings; fails when a run takes more than the listings' (1.0).
+  add_test(NAME bench.dyngen_three_link
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/bench/dyngen_three_link.sh
+                   $<TARGET_FILE:three_link_bench> 1.0)
+  set_tests_properties(bench.dyngen_three_link PROPERTIES LABELS bench SKIP_RETURN_CODE 77)
   # A 300-point Bode of a linearised model of order 200 against a fresh LU
   # a frequency.
   add_executable(bode_bench bench/bode_bench.cpp)

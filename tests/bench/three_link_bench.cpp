@@ -1,7 +1,10 @@
 // The interpreted three-link arm (the thesis listings ThreeLinkSys, MQValue
 // and ConnectingSys, parsed and compiled to a tape) against the same model
 // hand-coded in C++: time per right-hand-side evaluation, alone and inside
-// CVODE runs with the same settings. Prints the ratios at the end.
+// CVODE runs with the same settings. Prints the ratios at the end. Also the
+// system dyngen writes from scripts/thesis/three_link_sym.dh (`motion`, at
+// build time: ThreeLinkGen.t, the figures' values as its defaults) in place
+// of the three listings, counted against them (dyngen_three_link.sh).
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -37,6 +40,26 @@ struct Arm {
 Arm& arm() {
   static Arm a;
   return a;
+}
+
+// dyngen's ThreeLinkGen alone: M, Q and q'' by a written-out Cholesky.
+struct Generated {
+  std::ostringstream out, err;
+  interp::Session session{out, err};
+  interp::RunState state;
+  Generated() {
+    setenv("CLYDE_PATH", CLYDE_DYNGEN_SYSTEMS, 1);
+    if (!session.run_line("syst ThreeLinkGen", "bench", 1)) {
+      std::cerr << err.str();
+      std::abort();
+    }
+    interp::prepare_run(*session.model(), state, session.parameters(), session.initial_values(), 0);
+  }
+};
+
+Generated& generated() {
+  static Generated g;
+  return g;
 }
 
 const double kState[6] = {0.3, -0.7, 0.4, 0.1, -0.2, 0.5};
@@ -204,14 +227,21 @@ class RatioReporter : public benchmark::ConsoleReporter {
 
 // `three_link_bench --count CASE RUNS`: RUNS simulations of one BDF case
 // (bdf-ad, bdf-dq, bdf-hand; bdf-ad-whole: bdf-ad with the whole LU, not
-// the Schur complement, and CVODE's 51 steps between Jacobians), or RUNS
-// right-hand sides (rhs: parsed, rhs-hand: hand-coded), and nothing else,
+// the Schur complement, and CVODE's 51 steps between Jacobians; bdf-ad-gen:
+// bdf-ad on ThreeLinkGen), of Fig. 3.5 at the figures' settings (dopri,
+// dopri-gen), or RUNS right-hand sides (rhs: parsed, rhs-hand: hand-coded,
+// rhs-gen: ThreeLinkGen), and nothing else,
 // for counting instructions under callgrind (deterministic, unlike time on
 // a shared machine).
 int count(const std::string& which, int runs) {
-  if (which == "rhs" || which == "rhs-hand") {
-    // RUNS right-hand sides at kState, parsed or hand-coded.
-    interp::ModelOde parsed(*arm().session.model(), arm().state);
+  const bool gen = which.size() > 4 && which.substr(which.size() - 4) == "-gen";
+  auto parsed_ode = [&]() {
+    return gen ? interp::ModelOde(*generated().session.model(), generated().state)
+               : interp::ModelOde(*arm().session.model(), arm().state);
+  };
+  if (which == "rhs" || which == "rhs-hand" || which == "rhs-gen") {
+    // RUNS right-hand sides at kState, parsed (listings or dyngen's) or hand-coded.
+    interp::ModelOde parsed = parsed_ode();
     const test::ThreeLinkParams p = test::thesis_figures();
     const double torque[3] = {0, 0, 0};
     double ydot[6];
@@ -219,7 +249,7 @@ int count(const std::string& which, int runs) {
     CALLGRIND_TOGGLE_COLLECT;
     for (int r = 0; r < runs; ++r) {
       benchmark::DoNotOptimize(kState);
-      if (which == "rhs")
+      if (which != "rhs-hand")
         parsed.rhs(0.0, kState, ydot);
       else
         test::hand_coded_rhs(p, torque, kState, ydot);
@@ -231,13 +261,21 @@ int count(const std::string& which, int runs) {
   interp::SolverSettings s;
   s.method = interp::Method::Bdf;
   s.rtol = s.atol = 1e-10;
-  s.problem_jacobian = which == "bdf-ad" || which == "bdf-ad-whole";
+  s.problem_jacobian = which == "bdf-ad" || which == "bdf-ad-whole" || which == "bdf-ad-gen";
   s.second_order_newton = which != "bdf-ad-whole";
   if (which == "bdf-ad-whole") s.jacobian_max_steps = 51;
-  interp::ModelOde parsed(*arm().session.model(), arm().state);
+  // The figures' own settings (scripts/thesis/thesis_arm.t): dopri45 at
+  // 1e-12, 1e-14.
+  if (which == "dopri" || which == "dopri-gen") {
+    s.method = interp::Method::Dopri45;
+    s.rtol = 1e-12;
+    s.atol = 1e-14;
+  }
+  interp::ModelOde parsed = parsed_ode();
   HandCodedOde hand;
   interp::OdeProblem& ode = which == "bdf-hand" ? static_cast<interp::OdeProblem&>(hand) : parsed;
-  if (which != "bdf-ad" && which != "bdf-dq" && which != "bdf-hand" && which != "bdf-ad-whole")
+  if (which != "bdf-ad" && which != "bdf-dq" && which != "bdf-hand" && which != "bdf-ad-whole" &&
+      which != "bdf-ad-gen" && which != "dopri" && which != "dopri-gen")
     return 2;
   CALLGRIND_TOGGLE_COLLECT;
   for (int r = 0; r < runs; ++r) {
@@ -254,8 +292,10 @@ int count(const std::string& which, int runs) {
 
 int main(int argc, char** argv) {
   if (argc == 4 && std::string(argv[1]) == "--count") return count(argv[2], std::atoi(argv[3]));
-  if (argc == 2 && std::string(argv[1]) == "--list") {  // the right-hand side's tape
-    const interp::Tape& rhs = arm().session.model()->rhs();
+  if (argc == 2 && (std::string(argv[1]) == "--list" || std::string(argv[1]) == "--list-gen")) {
+    // the right-hand side's tape: the listings' or ThreeLinkGen's
+    const interp::Tape& rhs = std::string(argv[1]) == "--list" ? arm().session.model()->rhs()
+                                                               : generated().session.model()->rhs();
     std::cout << interp::disassemble(rhs) << rhs.size() << " instructions\n";
     return 0;
   }

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -215,6 +216,53 @@ TEST_F(DyngenSystems, SystemOutputsAreCrbaAndRneaAtRandomStates) {
       }
     }
   }
+}
+
+// scripts/thesis/three_link_sym.dh's `motion` system alone against the
+// three hand-repaired listings (ThreeLinkSys, MQValue, ConnectingSys) in
+// three chapter 3 figures, at the figures' settings (thesis_arm.t);
+// tests/bench/dyngen_three_link.sh counts the instructions of both.
+TEST_F(DyngenSystems, ThreeLinkGenRunsTheChapter3FiguresAsTheListings) {
+  setenv("CLYDE_PATH", CLYDE_SOURCE_DIR "/scripts/thesis", 1);
+  ASSERT_TRUE(run("dyngen " CLYDE_SOURCE_DIR "/scripts/thesis/three_link_sym.dh motion ThreeLinkGen.t"))
+      << err();
+  const std::vector<std::string> names = {"theta1", "theta2", "theta3", "thetadot1", "thetadot2", "thetadot3"};
+  struct Figure {
+    const char* name;
+    const char* listings;  // settings for the listings
+    const char* generated;
+  };
+  const Figure figures[] = {
+      {"Fig 3.5", "", ""},
+      {"Fig 3.6", "init theta2: -1.55\n", "init theta2: -1.55\n"},
+      {"Fig 3.11", "par torque1: 0.1\npar torque2: 5.88\npar torque3: 0.98\n",
+       "par tau1: 0.1\npar tau2: 5.88\npar tau3: 0.98\n"},
+  };
+  const std::string tail = "\nsimu 0 10 0.01\n";
+  for (const Figure& f : figures) {
+    ASSERT_TRUE(run(std::string("thesis_arm 0.5\n") + f.listings + tail)) << f.name << err();
+    std::vector<std::vector<double>> listing;
+    for (const std::string& n : names) {
+      const int c = results().column_of(n);
+      ASSERT_GE(c, 0) << n;
+      std::vector<double> col;
+      for (std::size_t i = 0; i < results().rows(); ++i) col.push_back(results().at(i, static_cast<std::size_t>(c)));
+      listing.push_back(col);
+    }
+    ASSERT_TRUE(run(std::string("syst ThreeLinkGen\nstore theta1 theta2 theta3 thetadot1 thetadot2 thetadot3\n"
+                                "algor dopri45\nerror 1e-12 1e-14\n") + f.generated + tail))
+        << f.name << err();
+    ASSERT_EQ(results().rows(), 1001u);
+    double worst = 0;
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      const int c = results().column_of(names[k]);
+      for (std::size_t i = 0; i < results().rows(); ++i)
+        worst = std::max(worst, std::abs(results().at(i, static_cast<std::size_t>(c)) - listing[k][i]));
+    }
+    std::printf("  %-8s ThreeLinkGen vs the listings: largest difference %.3g (rad, rad/s)\n", f.name, worst);
+    EXPECT_LT(worst, 1e-9) << f.name;
+  }
+  unsetenv("CLYDE_PATH");
 }
 
 }  // namespace
