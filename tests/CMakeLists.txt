@@ -95,6 +95,15 @@ if(CLYDE_BENCH)
   add_executable(dyngen_bench bench/dyngen_bench.cpp)
   target_link_libraries(dyngen_bench PRIVATE clyde_blocks_dyngen benchmark::benchmark)
   target_compile_definitions(dyngen_bench PRIVATE CLYDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # dyngen against SymPy's KanesMethod on the same arms, 2..6 links (Debian's
+  # python3-sympy; skipped with a message without it): times, ratios, and
+  # SymPy's M and Q against dyngen's at a random state. 120 s a size for
+  # SymPy; fails when dyngen is less than 10 times faster than SymPy's
+  # expanded derivation, or when the numbers disagree.
+  add_test(NAME bench.dyngen_sympy
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sympy/dyngen_against_sympy.py
+                   $<TARGET_FILE:clyde> $<TARGET_FILE:dyngen_bench> 120 10)
+  set_tests_properties(bench.dyngen_sympy PROPERTIES LABELS bench SKIP_RETURN_CODE 77 TIMEOUT 1500)
   # dyngen's generated C++ against the arm block's CRBA + RNEA and ABA.
   add_executable(dyngen_cpp_bench bench/dyngen_cpp_bench.cpp blocks/support/random_chain.cpp)
   target_link_libraries(dyngen_cpp_bench PRIVATE clyde_dyngen_generated clyde_blocks_dyngen

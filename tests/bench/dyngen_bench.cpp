@@ -50,11 +50,19 @@ void NewtonEuler(benchmark::State& s) { generate(s, named(static_cast<int>(s.ran
 void LagrangeEuler(benchmark::State& s) {
   generate(s, named(static_cast<int>(s.range(0))), Method::LagrangeEuler);
 }
+// The derivation alone (expanded polynomials in c_i, s_i, no multiple-angle
+// form, no text): what tests/sympy/dyngen_against_sympy.py also sets
+// against SymPy's unsimplified Kane equations.
+void NewtonEulerDeriveOnly(benchmark::State& s) {
+  const SymChain chain = named(static_cast<int>(s.range(0)));
+  for (auto _ : s) benchmark::DoNotOptimize(derive(chain, Method::NewtonEuler));
+}
 void Puma560NewtonEuler(benchmark::State& s) { generate(s, puma(), Method::NewtonEuler); }
 void Puma560LagrangeEuler(benchmark::State& s) { generate(s, puma(), Method::LagrangeEuler); }
 
 BENCHMARK(NewtonEuler)->DenseRange(2, 6)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(LagrangeEuler)->DenseRange(2, 6)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(NewtonEulerDeriveOnly)->DenseRange(2, 6)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(Puma560NewtonEuler)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(Puma560LagrangeEuler)->Unit(benchmark::kMillisecond)->Iterations(1);
 
