@@ -7,7 +7,8 @@ keeps working.
         /usr/bin/python3 tests/python/bench_dask.py [--workers 2] [--points 512]
 
 For each model, times N runs one by one in one Session (r: seconds per
-run, the best of three), then sweeps of the same N points on the cluster
+run, the best of three) and the prompt's `sweep` of the same N points on W
+threads in this process (the best of three), then sweeps of the same N points on the cluster
 at several batch sizes b (after one sweep that loads the model on every
 worker). With W workers, a sweep takes about T(b) = c + N/W (r' + o/b):
 c its fixed cost (submitting, gathering, assembling), r' a run on a
@@ -60,6 +61,19 @@ def one_by_one(model, values):
             (time.process_time() - cpu) / len(values))
 
 
+def threaded(model, values, jobs):
+    """Seconds per run of the prompt's sweep of the same points in this
+    process on `jobs` threads (the model cloned for each)."""
+    s = clyde.Session()
+    s.run("syst " + " ".join(model["files"]))
+    t0, t1, dt = model["simu"]
+    command = (f"sweep {model['name']} {values[0]!r} {values[-1]!r} {len(values)} -> "
+               + " ".join(model["outputs"]) + f" simu {t0} {t1} {dt} jobs {jobs}")
+    start = time.perf_counter()
+    s.run(command)
+    return (time.perf_counter() - start) / len(values)
+
+
 def cpu_seconds(pids):
     """User and system CPU seconds the processes `pids` have used (Linux
     /proc; the scheduler, client and nannies are this process)."""
@@ -96,6 +110,7 @@ def main():
             model = MODELS[name]
             values = np.linspace(*model["values"], args.points)
             r, r_cpu = min(one_by_one(model, values) for _ in range(3))
+            swept = min(threaded(model, values, args.workers) for _ in range(3))
             on_dask(client, model, values[:4 * args.workers], 1)  # load it on every worker
             latency = min(on_dask(client, model, values[:1], 1)[0] for _ in range(5))
             measured = {b: on_dask(client, model, values, b) for b in batches}
@@ -109,7 +124,9 @@ def main():
             y = np.array([measured[b][1] for b in batches]) / args.points
             (cpu_intercept, cpu_overhead), *_ = np.linalg.lstsq(a, y, rcond=None)
             print(f"{name}: {args.points} runs; one by one in-process {r * 1e6:.0f} us/run"
-                  f" ({1 / r:.0f} runs/s), CPU {r_cpu * 1e6:.0f} us/run")
+                  f" ({1 / r:.0f} runs/s), CPU {r_cpu * 1e6:.0f} us/run;"
+                  f" sweep on {args.workers} threads in-process {swept * 1e6:.0f} us/run"
+                  f" ({1 / swept:.0f} runs/s)")
             for b in batches:
                 print(f"  batch {b:4d}: {times[b]:.3f} s, {args.points / times[b]:.0f} runs/s,"
                       f" {args.points / times[b] * r:.2f} x one by one;"
