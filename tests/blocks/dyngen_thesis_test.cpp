@@ -106,6 +106,15 @@ TEST(DyngenThesis, FindsTheTyposOfSection3_3_1a) {
   };
   EXPECT_FALSE(laurent(d.q[0] - q1_with(cos(2 * (q2 + q3))), 3).is_zero());
   EXPECT_TRUE(laurent(d.q[0] - q1_with(sin(2 * (q2 + q3))), 3).is_zero());
+  // Q(2,1) as printed (thesis text line 508); the derivation has one term
+  // more, the one b) prints as 5833 sin 2 q2 qd1^2 / 4000.
+  const ex G = s.at("G");
+  const ex printed_q2 = (a * qd1 * qd1 * sin(2 * (q2 + q3)) + 4 * m3 * l2 * l3 * qd1 * qd1 * sin(2 * q2 + q3) -
+                         4 * m3 * l2 * l3 * (2 * qd2 + qd3) * qd3 * sin(q3) + 4 * m3 * l3 * G * cos(q2 + q3) +
+                         4 * (m2 + 2 * m3) * l2 * G * cos(q2)) / 8;
+  const ex missing = (m2 * l2 * l2 + 4 * m3 * l2 * l2 - 4 * I2X + 4 * I2Y) * qd1 * qd1 * sin(2 * q2) / 8;
+  EXPECT_FALSE(laurent(d.q[1] - printed_q2, 3).is_zero());
+  EXPECT_TRUE(laurent(d.q[1] - printed_q2 - missing, 3).is_zero()) << laurent(d.q[1] - printed_q2, 3);
 }
 
 // Section 3.3.1 b): the listing's values (G kept a symbol, as b) prints g).
