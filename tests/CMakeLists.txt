@@ -237,7 +237,18 @@ foreach(arm IN ITEMS three_link puma560 slide3)
     VERBATIM)
   list(APPEND dyngen_cpp_sources ${out})
 endforeach()
+# The symbolic three-link table too, for its native block's parameters.
+set(out ${dyngen_cpp_dir}/three_link_sym.cpp)
+add_custom_command(OUTPUT ${out}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${dyngen_cpp_dir}
+  COMMAND $<TARGET_FILE:clyde> dyngen ${PROJECT_SOURCE_DIR}/scripts/thesis/three_link_sym.dh cpp ${out}
+  DEPENDS clyde ${PROJECT_SOURCE_DIR}/scripts/thesis/three_link_sym.dh
+  COMMENT "dyngen scripts/thesis/three_link_sym.dh cpp"
+  VERBATIM)
+list(APPEND dyngen_cpp_sources ${out})
 add_library(clyde_dyngen_generated STATIC ${dyngen_cpp_sources})
+# The generated files hold native blocks too: they include the block interface.
+target_link_libraries(clyde_dyngen_generated PUBLIC clyde_system)
 target_link_libraries(blocks_tests PRIVATE clyde_dyngen_generated)
 
 # The prompt's line editing, typed at through a pseudo-terminal (forkpty:

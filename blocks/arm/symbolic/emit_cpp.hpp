@@ -10,6 +10,12 @@
 // m is row-major n x n. The cosines and sines of the multiple angles are
 // built from cos q_i, sin q_i by the angle-sum formulas (four products each)
 // rather than called, each once for all entries.
+//
+// After it, for a program to `syst NAME` as it does `arm`: for a table with
+// names, NAME_p(p, q, qd, m, Q) over their values p; a native block
+// (interpreter/system/block.hpp) with the names as parameters, states q_i,
+// qd_i, inputs tau_i and q'' = M^-1 (tau - Q) by Eigen's LLT; and
+// `void register_NAME_block()`, which registers it as lower-case NAME.
 #pragma once
 
 #include <ostream>
