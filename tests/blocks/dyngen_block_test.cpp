@@ -160,5 +160,15 @@ TEST_F(DyngenBlock, ThreeLinkSymParametersActAsTheMotionSystems) {
   EXPECT_LT(worst, 1e-9);
 }
 
+// Without mass or inertia M is 0, not positive definite: the block gives no
+// accelerations (NaN), and the run fails saying so, its first point kept.
+TEST_F(DyngenBlock, AMassMatrixThatIsNotPositiveDefiniteFailsTheRun) {
+  std::string zero;
+  for (const char* n : {"m1", "m2", "m3", "I1X", "I1Y", "I1Z", "I2X", "I2Y", "I2Z", "I3X", "I3Y", "I3Z"})
+    zero += std::string("par ") + n + ": 0\n";
+  EXPECT_FALSE(run("syst three_link_sym\n" + zero + "simu 0 1 0.1"));
+  EXPECT_NE(err().find("finite"), std::string::npos) << err();
+}
+
 }  // namespace
 }  // namespace clyde::test
