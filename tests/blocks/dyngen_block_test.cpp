@@ -18,6 +18,7 @@
 
 #include "blocks/registry.hpp"
 #include "interpreter/system/block.hpp"
+#include "tests/blocks/support/stored_columns.hpp"
 #include "tests/interpreter/support/session_fixture.hpp"
 
 namespace clyde_dyngen {
@@ -45,29 +46,6 @@ class DyngenBlock : public SessionTest {
     clyde_dyngen::register_three_link_sym_block();
   }
 
-  // A stored column: "q1[x]" is stored under that name where q1 alone
-  // would be ambiguous, as "qd1" otherwise.
-  int column(const std::string& name) {
-    const int c = results().column_of(name);
-    return c >= 0 || name.find('[') == std::string::npos ? c
-                                                         : results().column_of(name.substr(0, name.find('[')));
-  }
-
-  // The largest difference between stored columns a[k] and b[k] over the run.
-  double largest_difference(const std::vector<std::string>& a, const std::vector<std::string>& b) {
-    const interp::Results& r = results();
-    double worst = 0;
-    for (std::size_t k = 0; k < a.size(); ++k) {
-      const int ca = column(a[k]), cb = column(b[k]);
-      EXPECT_GE(ca, 0) << a[k];
-      EXPECT_GE(cb, 0) << b[k];
-      if (ca < 0 || cb < 0) return 1e300;
-      for (std::size_t row = 0; row < r.rows(); ++row)
-        worst = std::max(worst, std::abs(r.at(row, static_cast<std::size_t>(ca)) -
-                                         r.at(row, static_cast<std::size_t>(cb))));
-    }
-    return worst;
-  }
 };
 
 TEST_F(DyngenBlock, DeclaresItselfConsistently) {
@@ -118,7 +96,7 @@ TEST_F(DyngenBlock, ThreeLinkSimulatesAsTheArmBlock) {
   }
   ASSERT_TRUE(run(commands + "\n" + inits + "algor dopri45\nerror 1e-12 1e-14\nsimu 0 10 0.01\n")) << err();
   ASSERT_EQ(results().rows(), 1001u);
-  const double worst = largest_difference(mine, block);
+  const double worst = largest_difference(results(), mine, block);
   std::printf("  three_link native block vs arm, damped, largest difference over 10 s %.3g\n", worst);
   EXPECT_LT(worst, 1e-9);
   // Not a test that cannot fail: the motion is far from rest at the end.
@@ -154,7 +132,7 @@ TEST_F(DyngenBlock, ThreeLinkSymParametersActAsTheMotionSystems) {
   ASSERT_TRUE(run(commands + "\n" + inits + pars + "algor dopri45\nerror 1e-12 1e-14\nsimu 0 10 0.01\n"))
       << err();
   ASSERT_EQ(results().rows(), 1001u);
-  const double worst = largest_difference(mine, motion);
+  const double worst = largest_difference(results(), mine, motion);
   std::printf("  three_link_sym native block vs motion system, damped, changed parameters, over 10 s %.3g\n",
               worst);
   EXPECT_LT(worst, 1e-9);

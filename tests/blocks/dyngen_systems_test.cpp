@@ -21,6 +21,7 @@
 #include "blocks/arm/dynamics.hpp"
 #include "blocks/registry.hpp"
 #include "tests/blocks/support/random_chain.hpp"
+#include "tests/blocks/support/stored_columns.hpp"
 #include "tests/interpreter/support/session_fixture.hpp"
 
 namespace clyde::test {
@@ -94,29 +95,6 @@ class DyngenSystems : public SessionTest {
     return t.chain;
   }
 
-  // A stored column: "q1[arm]" is stored under that name where q1 alone
-  // would be ambiguous (the generated system's Q1), as "qd1" otherwise.
-  int column(const std::string& name) {
-    const int c = results().column_of(name);
-    return c >= 0 || name.find('[') == std::string::npos ? c
-                                                         : results().column_of(name.substr(0, name.find('[')));
-  }
-
-  // The largest difference between stored columns a[i] and b[i].
-  double largest_difference(const std::vector<std::string>& a, const std::vector<std::string>& b) {
-    const interp::Results& r = results();
-    double worst = 0;
-    for (std::size_t k = 0; k < a.size(); ++k) {
-      const int ca = column(a[k]), cb = column(b[k]);
-      EXPECT_GE(ca, 0) << a[k];
-      EXPECT_GE(cb, 0) << b[k];
-      if (ca < 0 || cb < 0) return 1e300;
-      for (std::size_t row = 0; row < r.rows(); ++row)
-        worst = std::max(worst, std::abs(r.at(row, static_cast<std::size_t>(ca)) -
-                                         r.at(row, static_cast<std::size_t>(cb))));
-    }
-    return worst;
-  }
 };
 
 TEST_F(DyngenSystems, MotionSystemsSimulateAsTheArmBlockUpToSixLinks) {
@@ -145,7 +123,7 @@ TEST_F(DyngenSystems, MotionSystemsSimulateAsTheArmBlockUpToSixLinks) {
     commands += "algor dopri45\nerror 1e-12 1e-14\nsimu 0 10 0.01\n";
     ASSERT_TRUE(run(commands)) << c.name << ": " << err();
     ASSERT_EQ(results().rows(), 1001u);
-    const double worst = largest_difference(mine, block);
+    const double worst = largest_difference(results(), mine, block);
     std::printf("  %-17s %d joints: motion system vs arm, largest difference over 10 s %.3g\n",
                 c.name.c_str(), n, worst);
     if (!c.chaotic) {
@@ -170,7 +148,7 @@ TEST_F(DyngenSystems, MotionSystemsSimulateAsTheArmBlockUpToSixLinks) {
               "\ninit qd" + k + "[arm]: " + num(st.qd[i]) + "\ninit qd" + k + "[twin]: " + num(st.qd[i]) + "\n";
     }
     ASSERT_TRUE(run(twin + "algor dopri45\nerror 1e-12 1e-14\nsimu 0 10 0.01\n")) << c.name << ": " << err();
-    const double spread = largest_difference(a, b);
+    const double spread = largest_difference(results(), a, b);
     std::printf("  %-17s %d joints: arm vs arm started 1e-15 apart: %.3g\n", c.name.c_str(), n, spread);
     EXPECT_GT(spread, 1e-9) << c.name << " is not chaotic";
     EXPECT_LT(worst, 10 * spread) << c.name;
