@@ -25,36 +25,13 @@
 #include "blocks/registry.hpp"
 #include "interpreter/session/linear_analysis.hpp"
 #include "interpreter/session/session.hpp"
-#include "tests/e2e/run_process.hpp"
+#include "tests/thesis/thesis_script.hpp"
 #include "tests/support/three_link.hpp"
 
 namespace clyde::test {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Runs scripts/thesis/NAME.t (or clyde with `args`) in a fresh directory
-// with the thesis scripts on the search path; returns what it printed.
-std::string run_clyde(const std::string& tag, std::vector<std::string> args, fs::path& work) {
-  work = fs::temp_directory_path() / ("clyde-ch4-" + tag + "-" + std::to_string(getpid()));
-  fs::create_directories(work);
-  setenv("CLYDE_PATH", CLYDE_SOURCE_DIR "/scripts/thesis", 1);
-  args.insert(args.begin(), CLYDE_BINARY);
-  const int rc = run_process(work, args, "/dev/null", (work / "stdout.txt").string(),
-                             (work / "stderr.txt").string());
-  unsetenv("CLYDE_PATH");
-  std::ifstream in(work / "stdout.txt"), er(work / "stderr.txt");
-  std::stringstream text, errors;
-  text << in.rdbuf();
-  errors << er.rdbuf();
-  EXPECT_EQ(rc, 0) << errors.str();
-  return text.str();
-}
-
-std::string run_script(const std::string& name, fs::path& work) {
-  return run_clyde(name, {(fs::path(CLYDE_SOURCE_DIR) / "scripts/thesis" / (name + ".t")).string()},
-                   work);
-}
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> out;

@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "tests/e2e/run_process.hpp"
+#include "tests/thesis/thesis_script.hpp"
 
 namespace clyde::test {
 namespace {
@@ -39,22 +39,12 @@ struct Case {
 };
 
 std::map<std::string, Case> run_chapter6(fs::path& work) {
-  work = fs::temp_directory_path() / ("clyde-ch6-" + std::to_string(getpid()));
-  fs::create_directories(work);
-  setenv("CLYDE_PATH", CLYDE_SOURCE_DIR "/scripts/thesis", 1);
-  const int rc = run_process(work, {CLYDE_BINARY, CLYDE_SOURCE_DIR "/scripts/thesis/ch6.t"}, "/dev/null",
-                             (work / "stdout.txt").string(), (work / "stderr.txt").string());
-  unsetenv("CLYDE_PATH");
-  std::ifstream in(work / "stdout.txt"), er(work / "stderr.txt");
-  std::stringstream text, errors;
-  text << in.rdbuf();
-  errors << er.rdbuf();
-  EXPECT_EQ(rc, 0) << errors.str();
+  const std::string text = run_script("ch6", work);
   std::map<std::string, Case> cases;
   std::string tag = "";
   int fit = -1;
   bool oe = false;
-  std::istringstream lines(text.str());
+  std::istringstream lines(text);
   const char* names[] = {"a0", "a1", "a2", "f1", "f2"};
   for (std::string line; std::getline(lines, line);) {
     if (line.rfind("case ", 0) == 0) {
