@@ -85,7 +85,7 @@ clyde_room(clyde_session ${I}/session
                    session/commands/analysis_commands.cpp session/commands/ident_commands.cpp
                    session/commands/ident_oe_commands.cpp
                    session/commands/dyngen_commands.cpp session/commands/sweep_commands.cpp
-                   session/sweep.cpp
+                   session/sweep.cpp session/session_clone.cpp
                    session/help_text.cpp session/progress_bar.cpp
                    ${CMAKE_CURRENT_BINARY_DIR}/help_text_data.cpp
            PUBLIC clyde_run clyde_plot clyde_lang

@@ -305,4 +305,9 @@ if(TARGET clyde_python)
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(bench.python_dask PROPERTIES LABELS bench
                        ENVIRONMENT "${python_env}" SKIP_RETURN_CODE 77)
+  # Session.clone() against loading the model again (docs/python.md, "Clones").
+  add_test(NAME bench.python_clone
+           COMMAND /usr/bin/python3 bench_clone.py --repeat 5
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(bench.python_clone PROPERTIES LABELS bench ENVIRONMENT "${python_env}")
 endif()

@@ -85,8 +85,23 @@ PYBIND11_MODULE(_clyde, m) {
       .def("run", &PythonSession::run, py::arg("commands"),
            py::call_guard<py::gil_scoped_release>(),
            "runs command lines as at the prompt; returns what they printed")
-      .def("par", [](PythonSession& s, const py::kwargs& kw) { s.par(pairs(kw)); })
-      .def("init", [](PythonSession& s, const py::kwargs& kw) { s.init(pairs(kw)); })
+      // The GIL is released wherever the session may wait for another
+      // thread using it (PythonSession holds a lock while it runs).
+      .def("par",
+           [](PythonSession& s, const py::kwargs& kw) {
+             auto values = pairs(kw);
+             py::gil_scoped_release unlocked;
+             s.par(values);
+           })
+      .def("init",
+           [](PythonSession& s, const py::kwargs& kw) {
+             auto values = pairs(kw);
+             py::gil_scoped_release unlocked;
+             s.init(values);
+           })
+      .def("clone", &PythonSession::clone, py::call_guard<py::gil_scoped_release>(),
+           "a new, independent session over a clone of the loaded model, with the same "
+           "settings and no runs (nothing read, parsed or compiled again; docs/python.md)")
       .def(
           "simu",
           [](PythonSession& s, double t0, double t1, double dt) {
@@ -98,7 +113,12 @@ PYBIND11_MODULE(_clyde, m) {
       .def_property_readonly(
           "latest",
           [](const PythonSession& s) -> py::object {
-            if (RunPtr r = s.latest()) return py::cast(Run{r});
+            RunPtr r;
+            {
+              py::gil_scoped_release unlocked;
+              r = s.latest();
+            }
+            if (r) return py::cast(Run{r});
             return py::none();
           },
           "the latest run, or None");

@@ -16,12 +16,13 @@ std::string exact(double v) {
 
 }  // namespace
 
-PythonSession::PythonSession() : session_(out_, err_) {}
+PythonSession::PythonSession() : session_(std::make_unique<interp::Session>(out_, err_)) {}
 
 std::string PythonSession::run(const std::string& commands) {
+  const std::lock_guard lock(mutex_);
   out_.str("");
   err_.str("");
-  const bool ok = session_.run_commands(
+  const bool ok = session_->run_commands(
       std::make_shared<const Source>("<python>", commands), false);
   std::string printed = out_.str();
   if (!ok) throw CommandError{err_.str().empty() ? "the command failed" : err_.str()};
@@ -29,14 +30,17 @@ std::string PythonSession::run(const std::string& commands) {
 }
 
 void PythonSession::par(const std::vector<std::pair<std::string, double>>& values) {
+  const std::lock_guard lock(mutex_);
   for (const auto& [name, v] : values) run("par " + name + ": " + exact(v));
 }
 
 void PythonSession::init(const std::vector<std::pair<std::string, double>>& values) {
+  const std::lock_guard lock(mutex_);
   for (const auto& [name, v] : values) run("init " + name + ": " + exact(v));
 }
 
 std::shared_ptr<const interp::Results> PythonSession::simu(double t0, double t1, double dt) {
+  const std::lock_guard lock(mutex_);
   const auto before = latest();
   try {
     run("simu " + exact(t0) + " " + exact(t1) + (dt > 0 ? " " + exact(dt) : std::string()));
@@ -51,7 +55,21 @@ std::shared_ptr<const interp::Results> PythonSession::simu(double t0, double t1,
 }
 
 std::shared_ptr<const interp::Results> PythonSession::latest() const {
-  return session_.runs().empty() ? nullptr : session_.runs().back().results;
+  const std::lock_guard lock(mutex_);
+  return session_->runs().empty() ? nullptr : session_->runs().back().results;
+}
+
+std::unique_ptr<PythonSession> PythonSession::clone() const {
+  const std::lock_guard lock(mutex_);
+  auto c = std::make_unique<PythonSession>();
+  try {
+    c->session_ = session_->clone(c->out_, c->err_);
+  } catch (const UserError& e) {
+    std::ostringstream message;
+    print(message, e.diagnostics);
+    throw CommandError{message.str()};
+  }
+  return c;
 }
 
 ColumnView column(const interp::Results& r, const std::string& name) {

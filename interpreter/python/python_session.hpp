@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <mutex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -42,10 +43,20 @@ class PythonSession {
   std::shared_ptr<const interp::Results> simu(double t0, double t1, double dt);
   // The latest run (a simulation or an analysis kept as one), or null.
   std::shared_ptr<const interp::Results> latest() const;
+  // A new, independent session over a clone of this one's model
+  // (interp::Session::clone: what carries over and what does not); throws
+  // CommandError when nothing is loaded.
+  std::unique_ptr<PythonSession> clone() const;
 
  private:
   std::ostringstream out_, err_;
-  interp::Session session_;
+  // Held by pointer so that clone() can put a cloned session, printing to
+  // the new one's streams, in its place.
+  std::unique_ptr<interp::Session> session_;
+  // One caller at a time: Python threads that share a session (the GIL is
+  // released while it runs) wait for each other instead of racing on it.
+  // Recursive, since simu, par and init hold it across the runs they make.
+  mutable std::recursive_mutex mutex_;
 };
 
 // The column `name` of a run (its time for `t`) as a strided view into

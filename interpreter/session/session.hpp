@@ -83,6 +83,18 @@ class Session {
   Session(std::ostream& out, std::ostream& err);
   ~Session();
 
+  // A new session printing to out/err that holds what this one has loaded
+  // and set, ready for runs of its own: a clone of the model (Model::clone:
+  // nothing read, parsed or compiled again), the same systems, parameter
+  // and initial-value settings, store list, solver settings, macros and
+  // LET variables. It starts with no runs (numbered from 1 again), no run
+  // state (so `simu cont` needs a run of its own), no linearisation or
+  // identification, the default plot settings and no remembered command
+  // arguments. Afterwards the two are independent: they may run in
+  // different threads at the same time. Throws UserError when nothing is
+  // loaded (session_clone.cpp).
+  std::unique_ptr<Session> clone(std::ostream& out, std::ostream& err) const;
+
   // ---- commands ------------------------------------------------------------
   // Runs a command file given on the command line: plain commands, or macro
   // definitions (then the macro named like the file, or the only one, runs).

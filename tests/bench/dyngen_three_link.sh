@@ -12,26 +12,14 @@
 set -eu
 bench=$1
 max_run=${2:-}
-command -v valgrind >/dev/null 2>&1 || { echo "valgrind not installed: skipped"; exit 77; }
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
+. "$(dirname "$0")/callgrind_total.sh"
 
-# total CASE RUNS: instructions of RUNS repetitions of CASE.
-total() {
-  valgrind --tool=callgrind --collect-atstart=no --callgrind-out-file="$dir/$1.out" \
-    "$bench" --count "$1" "$2" >/dev/null 2>"$dir/$1.log" || { cat "$dir/$1.log"; exit 2; }
-  t=$(sed -n 's/^summary: *//p' "$dir/$1.out")
-  [ -n "$t" ] || t=$(sed -n 's/^totals: *//p' "$dir/$1.out")
-  echo "$t"
-}
-ratio() { echo "$1 $2" | awk '{ printf "%.3f", $1 / $2 }'; }
-
-rhs=$(echo "$(total rhs 2000) 2000" | awk '{ printf "%.0f", $1 / $2 }')
-rhs_gen=$(echo "$(total rhs-gen 2000) 2000" | awk '{ printf "%.0f", $1 / $2 }')
-bdf=$(total bdf-ad 1)
-bdf_gen=$(total bdf-ad-gen 1)
-dopri=$(total dopri 1)
-dopri_gen=$(total dopri-gen 1)
+rhs=$(per_call "$bench" rhs 2000)
+rhs_gen=$(per_call "$bench" rhs-gen 2000)
+bdf=$(total "$bench" bdf-ad 1)
+bdf_gen=$(total "$bench" bdf-ad-gen 1)
+dopri=$(total "$bench" dopri 1)
+dopri_gen=$(total "$bench" dopri-gen 1)
 echo "instructions per right-hand side:      listings $rhs  generated $rhs_gen  ratio $(ratio "$rhs_gen" "$rhs")"
 echo "one BDF run (10 s, 1e-10):             listings $bdf  generated $bdf_gen  ratio $(ratio "$bdf_gen" "$bdf")"
 echo "one dopri45 run (10 s, 1e-12 1e-14):   listings $dopri  generated $dopri_gen  ratio $(ratio "$dopri_gen" "$dopri")"

@@ -20,18 +20,7 @@ beam_bench=$2
 max_arm=${3:-}
 max_beam=${4:-}
 max_schur=${5:-}
-command -v valgrind >/dev/null 2>&1 || { echo "valgrind not installed: skipped"; exit 77; }
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-
-# total BENCH CASE RUNS: instructions of RUNS runs of CASE.
-total() {
-  valgrind --tool=callgrind --collect-atstart=no --callgrind-out-file="$dir/$2.out" \
-    "$1" --count "$2" "$3" >/dev/null 2>"$dir/$2.log" || { cat "$dir/$2.log"; exit 2; }
-  t=$(sed -n 's/^summary: *//p' "$dir/$2.out")
-  [ -n "$t" ] || t=$(sed -n 's/^totals: *//p' "$dir/$2.out")
-  echo "$t"
-}
+. "$(dirname "$0")/callgrind_total.sh"
 
 arm_ad=$(total "$arm_bench" bdf-ad 3)
 arm_dq=$(total "$arm_bench" bdf-dq 3)
@@ -44,15 +33,15 @@ beam_51=$(total "$beam_bench" ad-51 1)
 echo "instructions:"
 echo "  arm, 3 runs of 10 s:  ad $arm_ad  dq $arm_dq  hand $arm_hand  ad-whole $arm_whole"
 echo "  beam, 1 s:            ad $beam_ad  dq $beam_dq  ad-whole $beam_whole  ad-51 $beam_51"
-arm_ratio=$(echo "$arm_ad $arm_hand" | awk '{ printf "%.3f", $1 / $2 }')
+arm_ratio=$(ratio "$arm_ad" "$arm_hand")
 echo "arm ad / hand = $arm_ratio"
-echo "arm dq / hand = $(echo "$arm_dq $arm_hand" | awk '{ printf "%.3f", $1 / $2 }')"
-beam_ratio=$(echo "$beam_ad $beam_dq" | awk '{ printf "%.3f", $1 / $2 }')
+echo "arm dq / hand = $(ratio "$arm_dq" "$arm_hand")"
+beam_ratio=$(ratio "$beam_ad" "$beam_dq")
 echo "beam ad / dq = $beam_ratio"
-echo "arm ad / ad-whole = $(echo "$arm_ad $arm_whole" | awk '{ printf "%.3f", $1 / $2 }')"
-schur_ratio=$(echo "$beam_ad $beam_whole" | awk '{ printf "%.3f", $1 / $2 }')
+echo "arm ad / ad-whole = $(ratio "$arm_ad" "$arm_whole")"
+schur_ratio=$(ratio "$beam_ad" "$beam_whole")
 echo "beam ad / ad-whole = $schur_ratio"
-echo "beam ad-51 / ad-whole = $(echo "$beam_51 $beam_whole" | awk '{ printf "%.3f", $1 / $2 }')"
+echo "beam ad-51 / ad-whole = $(ratio "$beam_51" "$beam_whole")"
 status=0
 if [ -n "$max_arm" ] && awk "BEGIN { exit !($arm_ratio > $max_arm) }"; then
   echo "arm ad / hand above $max_arm"

@@ -13,27 +13,16 @@
 set -eu
 bench=$1
 max_run=${2:-}
-command -v valgrind >/dev/null 2>&1 || { echo "valgrind not installed: skipped"; exit 77; }
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
+. "$(dirname "$0")/callgrind_total.sh"
 
-# total CASE RUNS: instructions of RUNS repetitions of CASE.
-total() {
-  valgrind --tool=callgrind --collect-atstart=no --callgrind-out-file="$dir/$1.out" \
-    "$bench" --count "$1" "$2" >/dev/null 2>"$dir/$1.log" || { cat "$dir/$1.log"; exit 2; }
-  t=$(sed -n 's/^summary: *//p' "$dir/$1.out")
-  [ -n "$t" ] || t=$(sed -n 's/^totals: *//p' "$dir/$1.out")
-  echo "$t"
-}
-
-rhs=$(echo "$(total rhs 2000) 2000" | awk '{ printf "%.0f", $1 / $2 }')
-rhs_hand=$(echo "$(total rhs-hand 2000) 2000" | awk '{ printf "%.0f", $1 / $2 }')
-run=$(total bdf-ad 1)
-run_hand=$(total bdf-hand 1)
+rhs=$(per_call "$bench" rhs 2000)
+rhs_hand=$(per_call "$bench" rhs-hand 2000)
+run=$(total "$bench" bdf-ad 1)
+run_hand=$(total "$bench" bdf-hand 1)
 echo "instructions per right-hand side:  parsed $rhs  hand $rhs_hand"
 echo "instructions of one BDF run (10 s, 1e-10):  parsed $run  hand $run_hand"
-echo "rhs parsed / hand = $(echo "$rhs $rhs_hand" | awk '{ printf "%.3f", $1 / $2 }')"
-run_ratio=$(echo "$run $run_hand" | awk '{ printf "%.3f", $1 / $2 }')
+echo "rhs parsed / hand = $(ratio "$rhs" "$rhs_hand")"
+run_ratio=$(ratio "$run" "$run_hand")
 echo "run parsed / hand = $run_ratio"
 if [ -n "$max_run" ] && awk "BEGIN { exit !($run_ratio > $max_run) }"; then
   echo "run parsed / hand above $max_run"
