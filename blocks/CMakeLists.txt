@@ -7,14 +7,15 @@ clyde_room(clyde_blocks_arm blocks/arm
 # clyde_blocks_beam: thesis chapter 4's one-link flexible arm (beam_exact,
 # beam_modal, beam_ritz, beam_springs), the beam math they share and the
 # spring chain that springbeam shares; sees the arm room, the block
-# interface and the number formatter.
+# interface, the number formatter and the dual numbers (interpreter/ops/
+# dual.hpp, header only: the blocks' exact Jacobians).
 clyde_room(clyde_blocks_beam blocks/beam
   SOURCES beam/block_arguments.cpp beam/spring_chain.cpp beam/ritz_model.cpp beam/beam_ritz.cpp
           beam/beam_springs.cpp
           beam/frequency_equations.cpp beam/cantilever_modes.cpp beam/exact_response.cpp
           beam/exact_analysis.cpp beam/off_axis_zeros.cpp beam/beam_block_base.cpp
           beam/beam_exact_block.cpp beam/beam_modal_block.cpp
-  PUBLIC clyde_blocks_arm clyde_system Eigen3::Eigen Boost::headers PRIVATE clyde_text)
+  PUBLIC clyde_blocks_arm clyde_system Eigen3::Eigen Boost::headers PRIVATE clyde_text clyde_ops)
 
 # clyde_blocks_linear: linear blocks written by their transfer function or
 # state-space matrices (tf, ss).

@@ -21,7 +21,7 @@ constexpr beam::RitzBeam kDefaults{};
 
 }  // namespace
 
-BeamRitzBlock::BeamRitzBlock(int n) : n_(n), pos_(n), vel_(n), acc_(n) {
+BeamRitzBlock::BeamRitzBlock(int n) : n_(n), pos_(n), vel_(n), acc_(n), jac_(n, 2 * n + 1) {
   tau_ = declare_input({.name = "tau", .unit = "N m", .value = 0, .doc = "torque at the hub"});
   // Positions first, then velocities: z = (theta, q2..qn), z' after it.
   z_.push_back(declare_state({.name = "theta", .unit = "rad", .doc = "hub angle",
@@ -91,6 +91,33 @@ void BeamRitzBlock::evaluate(int unit, interp::BlockValues& v) {
     v.set(derivative_of(z_[i]), vel_(i));
     v.set(derivative_of(zd_[i]), acc_(i));
   }
+}
+
+bool BeamRitzBlock::jacobian(int unit, interp::BlockValues& v, Eigen::MatrixXd& d) {
+  // Rows follow the unit's writes: (ytip, thetatip), or (z_i', z_i'') for
+  // each coordinate i, as the constructor declared them.
+  if (unit == output_unit_) {
+    d(1, z_[0]) = 1;
+    for (int k = 1; k < n_; ++k) {
+      d(0, z_[k]) = 1;
+      d(1, z_[k]) = 1 / model_->beam().L;
+    }
+    return true;
+  }
+  for (int i = 0; i < n_; ++i) {
+    pos_(i) = v.get(z_[i]);
+    vel_(i) = v.get(zd_[i]);
+  }
+  model_->acceleration_jacobian(pos_, vel_, v.get(tau_), acc_, jac_);
+  for (int i = 0; i < n_; ++i) {
+    d(2 * i, zd_[i]) = 1;
+    for (int j = 0; j < n_; ++j) {
+      d(2 * i + 1, z_[j]) = jac_(i, j);
+      d(2 * i + 1, zd_[j]) = jac_(i, n_ + j);
+    }
+    d(2 * i + 1, tau_) = jac_(i, 2 * n_);
+  }
+  return true;
 }
 
 std::unique_ptr<interp::Block> BeamRitzBlock::make(const std::vector<std::string>& args,

@@ -28,6 +28,9 @@ class BeamRitzBlock final : public interp::Cloneable<BeamRitzBlock> {
                                              std::string& error);
 
   void evaluate(int unit, interp::BlockValues& values) override;
+  // Exact: the outputs are linear in the states, and z'' is differentiated
+  // by RitzModel::acceleration_jacobian.
+  bool jacobian(int unit, interp::BlockValues& values, Eigen::MatrixXd& d) override;
   // The model of the last start (for tests); empty before one.
   const std::optional<beam::RitzModel>& model() const { return model_; }
 
@@ -42,6 +45,7 @@ class BeamRitzBlock final : public interp::Cloneable<BeamRitzBlock> {
   int ytip_, thetatip_, omega1_, cond_;
   int output_unit_, dynamics_unit_;
   Eigen::VectorXd pos_, vel_, acc_;
+  Eigen::MatrixXd jac_;  // dz''/d(z, z', tau)
 };
 
 // Its entry in the block registry.

@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <vector>
+
+#include "interpreter/ops/dual.hpp"
 
 namespace clyde::blocks::beam {
 
@@ -33,6 +36,8 @@ RitzModel::RitzModel(int n, const RitzBeam& beam) : beam_(beam), size_(n), ldlt_
   }
   d_.resize(n, n);
   rhs_.resize(n);
+  pos_.resize(n);
+  vel_.resize(n);
 }
 
 Eigen::MatrixXd RitzModel::mass_matrix(VectorIn z) const {
@@ -73,25 +78,73 @@ Eigen::VectorXd RitzModel::static_terms(VectorIn z) const {
   return out;
 }
 
-void RitzModel::accelerations(VectorIn z, VectorIn zd, double tau,
-                              Eigen::Ref<Eigen::VectorXd> zdd) {
+// Constants enter as T(...): the dual numbers have no mixed arithmetic with
+// doubles, and for T = double the conversion is nothing.
+template <class T>
+T RitzModel::equations(const T* z, const T* zd, const T& tau, T* rhs) const {
+  using std::cos;
+  using std::sin;
   const int f = size_ - 1;
-  const auto q = z.tail(f);
-  const auto qd = zd.tail(f);
-  const double w = zd(0), c = std::cos(z(0)), s = std::sin(z(0)), g = beam_.g;
-  // rhs_ = tau e1 - H z' - C with M q formed once.
-  rhs_.tail(f).noalias() = m_ * q;
-  const double qmq = q.dot(rhs_.tail(f)), coriolis = 2 * w * qd.dot(rhs_.tail(f));
-  rhs_.tail(f) *= w * w;
-  rhs_.tail(f).noalias() -= k_ * q;
-  rhs_.tail(f) -= g * c * c_;
-  rhs_(0) = tau - coriolis - g * (first_moment_ * c - c_.dot(q) * s);
-  d_(0, 0) = inertia_rigid_ + qmq;
+  const T* q = z + 1;
+  const T* qd = zd + 1;
+  const T w = zd[0], c = cos(z[0]), s = sin(z[0]), g(beam_.g);
+  T qmq(0), qdmq(0), cq(0);
+  for (int i = 0; i < f; ++i) {
+    T mq(0), kq(0);  // (M q)_i, (K q)_i
+    for (int j = 0; j < f; ++j) {
+      mq = mq + T(m_(i, j)) * q[j];
+      kq = kq + T(k_(i, j)) * q[j];
+    }
+    qmq = qmq + q[i] * mq;
+    qdmq = qdmq + qd[i] * mq;
+    cq = cq + T(c_(i)) * q[i];
+    // -(H z')_q - C_q: centrifugal stiffening, the springs, gravity.
+    rhs[i + 1] = w * w * mq - kq - g * c * T(c_(i));
+  }
+  rhs[0] = tau - T(2) * w * qdmq - g * (T(first_moment_) * c - cq * s);
+  return T(inertia_rigid_) + qmq;
+}
+
+void RitzModel::factor(double d00) {
+  const int f = size_ - 1;
+  d_(0, 0) = d00;
   d_.row(0).tail(f) = b_.transpose();
   d_.col(0).tail(f) = b_;
   d_.bottomRightCorner(f, f) = m_;
   ldlt_.compute(d_);
+}
+
+void RitzModel::accelerations(VectorIn z, VectorIn zd, double tau,
+                              Eigen::Ref<Eigen::VectorXd> zdd) {
+  // z and zd are Refs that may not be contiguous: copied into scratch.
+  pos_ = z;
+  vel_ = zd;
+  factor(equations(pos_.data(), vel_.data(), tau, rhs_.data()));
   zdd = ldlt_.solve(rhs_);
+}
+
+void RitzModel::acceleration_jacobian(VectorIn z, VectorIn zd, double tau,
+                                      Eigen::Ref<Eigen::VectorXd> zdd,
+                                      Eigen::Ref<Eigen::MatrixXd> jac) {
+  using Tangent = interp::ad::Dual<1>;
+  const int n = size_;
+  accelerations(z, zd, tau, zdd);
+  std::vector<Tangent> zt(n), zdt(n), rhs(n);
+  for (int i = 0; i < n; ++i) {
+    zt[i] = Tangent(z(i));
+    zdt[i] = Tangent(zd(i));
+  }
+  Tangent taut(tau);
+  // One direction a column: z_j, then z'_j, then tau.
+  for (int col = 0; col <= 2 * n; ++col) {
+    Tangent* seed = col < n ? &zt[col] : col < 2 * n ? &zdt[col - n] : &taut;
+    seed->d[0] = 1;
+    const Tangent d00 = equations(zt.data(), zdt.data(), taut, rhs.data());
+    seed->d[0] = 0;
+    for (int i = 0; i < n; ++i) jac(i, col) = rhs[i].d[0];
+    jac(0, col) -= d00.d[0] * zdd(0);
+  }
+  jac = ldlt_.solve(Eigen::MatrixXd(jac));
 }
 
 double RitzModel::kinetic_energy(VectorIn z, VectorIn zd) const {

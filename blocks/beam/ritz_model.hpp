@@ -61,6 +61,12 @@ class RitzModel {
   // z'' = D^-1 (tau e1 - H z' - C), by an LDL' factorisation of D (kept
   // between calls, so that no memory is taken).
   void accelerations(VectorIn z, VectorIn zd, double tau, Eigen::Ref<Eigen::VectorXd> zdd);
+  // z'' as accelerations() gives it and its exact Jacobian jac = dz''/d(z,
+  // z', tau), n x (2n + 1): columns z, then z', then tau. The same equations
+  // run over dual numbers give d(rhs) and dD, and differentiating D z'' = rhs
+  // gives D jac = d(rhs) - dD z'' (of D only D_00 moves, with the q's).
+  void acceleration_jacobian(VectorIn z, VectorIn zd, double tau, Eigen::Ref<Eigen::VectorXd> zdd,
+                             Eigen::Ref<Eigen::MatrixXd> jac);
 
   double kinetic_energy(VectorIn z, VectorIn zd) const;
   // Strain plus gravity (zero with the beam straight along X0).
@@ -80,13 +86,20 @@ class RitzModel {
   Eigen::MatrixXd stiffness_at_rest() const;
 
  private:
+  // The one statement of the equations of motion, over doubles or dual
+  // numbers: writes rhs = tau e1 - H z' - C (n entries) and returns D_00.
+  template <class T>
+  T equations(const T* z, const T* zd, const T& tau, T* rhs) const;
+  // Fills d_ with D (D_00 given) and factorises it into ldlt_.
+  void factor(double d00);
+
   RitzBeam beam_;
   int size_;
   double inertia_rigid_, first_moment_;  // I0 + int w x^2, int w x
   Eigen::MatrixXd m_, k_;
   Eigen::VectorXd b_, c_;                // int w x (x/L)^k, int w (x/L)^k
   Eigen::MatrixXd d_;                    // scratch for accelerations()
-  Eigen::VectorXd rhs_;
+  Eigen::VectorXd rhs_, pos_, vel_;  // scratch: the right-hand side, z and z' copied
   Eigen::LDLT<Eigen::MatrixXd> ldlt_;
 };
 

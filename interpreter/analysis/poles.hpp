@@ -1,4 +1,4 @@
-// The poles of a linear model: the eigenvalues of A.
+// The poles of a linear model: the eigenvalues of A (balanced first).
 #pragma once
 
 #include <complex>

@@ -28,6 +28,9 @@ class BlockBench {
   Eigen::VectorXd derivatives(const Eigen::VectorXd& x);
   // Evaluates every unit (outputs and derivatives at the current states).
   void evaluate_all();
+  // The slots as the block sees them (slot i holds variable i).
+  interp::BlockValues& values() { return values_; }
+  std::vector<double>& slots() { return slots_; }
 
  private:
   std::unique_ptr<interp::Block> block_;
