@@ -1,8 +1,11 @@
 # clyde_blocks_arm: rigid-arm dynamics over Denavit-Hartenberg chains (Newton-
-# Euler, CRBA, ABA), arm tables and the thesis arm. Depends on nothing of ours.
+# Euler, CRBA, ABA, their exact Jacobians), arm tables and the thesis arm.
+# Sees the number formatter and the dual numbers (interpreter/ops/dual.hpp,
+# header only) privately.
 clyde_room(clyde_blocks_arm blocks/arm
-  SOURCES arm/chain.cpp arm/dynamics.cpp arm/table_lines.cpp arm/dh_table.cpp arm/thesis.cpp
-  PUBLIC Eigen3::Eigen PRIVATE clyde_text)
+  SOURCES arm/chain.cpp arm/dynamics.cpp arm/dynamics_jacobian.cpp arm/table_lines.cpp
+          arm/dh_table.cpp arm/thesis.cpp
+  PUBLIC Eigen3::Eigen PRIVATE clyde_text clyde_ops)
 
 # clyde_blocks_beam: thesis chapter 4's one-link flexible arm (beam_exact,
 # beam_modal, beam_ritz, beam_springs), the beam math they share and the

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "blocks/arm/dh_table.hpp"
+#include "blocks/arm/dynamics_jacobian.hpp"
 #include "blocks/arm/thesis.hpp"
 
 namespace clyde::blocks {
@@ -176,6 +177,42 @@ void ArmBlock::evaluate(int unit, interp::BlockValues& v) {
     v.set(j.dq, qd_(i));
     v.set(j.dqd, qdd_(i));
   }
+}
+
+bool ArmBlock::jacobian(int unit, interp::BlockValues& v, Eigen::MatrixXd& d) {
+  const int n = static_cast<int>(joints_.size());
+  if (unit != end_unit_ && unit != dynamics_unit_) return false;
+  for (int i = 0; i < n; ++i) q_(i) = v.get(joints_[i].q);
+  if (unit == end_unit_) {
+    jac_.resize(3, n);
+    arm::end_position_jacobian(chain_, q_, jac_);
+    for (int a = 0; a < 3; ++a)
+      for (int i = 0; i < n; ++i) d(a, joints_[i].q) = jac_(a, i);
+    return true;
+  }
+  for (int i = 0; i < n; ++i) {
+    qd_(i) = v.get(joints_[i].qd);
+    tau_(i) = v.get(joints_[i].tau);
+  }
+  jac_.resize(n, 3 * n);
+  try {
+    arm::forward_dynamics_prepared(chain_, ws_, q_, qd_, tau_, qdd_);
+    arm::forward_dynamics_jacobian(chain_, ws_, q_, qd_, qdd_, jac_);
+  } catch (const std::domain_error&) {
+    jac_.setConstant(std::nan(""));  // as evaluate(): the solver reports it
+  }
+  // Rows: (qdd_i, q_i', qd_i') for each joint, as the constructor declared them.
+  for (int i = 0; i < n; ++i) {
+    d(3 * i + 1, joints_[i].qd) = 1;
+    for (int j = 0; j < n; ++j) {
+      const int vars[3] = {joints_[j].q, joints_[j].qd, joints_[j].tau};
+      for (int k = 0; k < 3; ++k) {
+        d(3 * i, vars[k]) = jac_(i, k * n + j);
+        d(3 * i + 2, vars[k]) = jac_(i, k * n + j);
+      }
+    }
+  }
+  return true;
 }
 
 std::unique_ptr<interp::Block> ArmBlock::make(const std::vector<std::string>& args,

@@ -35,6 +35,9 @@ class ArmBlock : public interp::Cloneable<ArmBlock> {
 
   std::string on_start(interp::BlockValues& values) override;
   void evaluate(int unit, interp::BlockValues& values) override;
+  // Exact for the end point and the dynamics (arm/dynamics_jacobian.hpp);
+  // M and Q (with `mq`, computed at store points only) are differenced.
+  bool jacobian(int unit, interp::BlockValues& values, Eigen::MatrixXd& d) override;
 
   const arm::Chain& chain() const { return chain_; }
 
@@ -65,6 +68,7 @@ class ArmBlock : public interp::Cloneable<ArmBlock> {
   std::vector<int> m_, q_bias_;  // M_i_j (row-major) and Q_i, when with_mq_
   Eigen::VectorXd q_, qd_, tau_, qdd_, bias_;
   Eigen::MatrixXd mass_matrix_;
+  Eigen::MatrixXd jac_;  // dqdd/d(q, qd, tau) or dend/dq, sized when first asked
 };
 
 }  // namespace clyde::blocks

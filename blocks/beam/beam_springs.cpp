@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
+#include "blocks/arm/dynamics_jacobian.hpp"
 #include "blocks/beam/block_arguments.hpp"
 
 namespace clyde::blocks {
@@ -122,6 +124,49 @@ void BeamSpringsBlock::evaluate(int unit, interp::BlockValues& v) {
     v.set(derivative_of(q_[i]), vel_(i));
     v.set(derivative_of(qd_[i]), acc_(i));
   }
+}
+
+bool BeamSpringsBlock::jacobian(int unit, interp::BlockValues& v, Eigen::MatrixXd& d) {
+  for (int i = 0; i <= n_; ++i) pos_(i) = v.get(q_[i]);
+  if (unit == output_unit_) {
+    // ytip = sum_i part sin(phi1 + ... + phi_i): d/dphi_j sums the cosines
+    // of the parts from j on. Rows: ytip, thetatip.
+    const double part = chain_.links.back().a;
+    std::vector<double> cosines(static_cast<size_t>(n_) + 1, 0.0);
+    double angle = 0;
+    for (int i = 1; i <= n_; ++i) {
+      angle += pos_(i);
+      cosines[static_cast<size_t>(i)] = std::cos(angle);
+    }
+    double from_here = 0;
+    for (int j = n_; j >= 1; --j) {
+      from_here += cosines[static_cast<size_t>(j)];
+      d(0, q_[j]) = part * from_here;
+      d(1, q_[j]) = double(n_ - j + 1) / n_;
+    }
+    d(1, q_[0]) = 1;
+    return true;
+  }
+  const int joints = n_ + 1;
+  for (int i = 0; i < joints; ++i) vel_(i) = v.get(qd_[i]);
+  torque_(0) = v.get(tau_);
+  jac_.resize(joints, 3 * joints);
+  try {
+    arm::forward_dynamics_prepared(chain_, ws_, pos_, vel_, torque_, acc_);
+    arm::forward_dynamics_jacobian(chain_, ws_, pos_, vel_, acc_, jac_);
+  } catch (const std::domain_error&) {
+    jac_.setConstant(std::nan(""));  // as evaluate(): cannot happen with rho > 0
+  }
+  // Rows: (q_i', q_i'') for each joint, as the constructor declared them.
+  for (int i = 0; i < joints; ++i) {
+    d(2 * i, qd_[i]) = 1;
+    for (int j = 0; j < joints; ++j) {
+      d(2 * i + 1, q_[j]) = jac_(i, j);
+      d(2 * i + 1, qd_[j]) = jac_(i, joints + j);
+    }
+    d(2 * i + 1, tau_) = jac_(i, 2 * joints);  // the hub's torque: column 0 of M^-1
+  }
+  return true;
 }
 
 std::unique_ptr<interp::Block> BeamSpringsBlock::make(const std::vector<std::string>& args,

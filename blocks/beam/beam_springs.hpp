@@ -36,6 +36,9 @@ class BeamSpringsBlock final : public interp::Cloneable<BeamSpringsBlock> {
                                              std::string& error);
 
   void evaluate(int unit, interp::BlockValues& values) override;
+  // Exact: the chain's forward dynamics by arm::forward_dynamics_jacobian,
+  // the tip's deflection and angle in closed form.
+  bool jacobian(int unit, interp::BlockValues& values, Eigen::MatrixXd& d) override;
   // The chain of the last start (of the defaults before one).
   const arm::Chain& chain() const { return chain_; }
 
@@ -52,6 +55,7 @@ class BeamSpringsBlock final : public interp::Cloneable<BeamSpringsBlock> {
   int ytip_, thetatip_, omega1_;
   int output_unit_, dynamics_unit_;
   Eigen::VectorXd pos_, vel_, torque_, acc_;
+  Eigen::MatrixXd jac_;  // dqdd/d(q, qd, tau), sized at the first jacobian()
 };
 
 interp::BlockType beam_springs_type();

@@ -16,7 +16,7 @@ namespace {
 // by powers of two rounds nothing, so the matrix is exactly similar to A;
 // the QR iterations' rounding is then epsilon times the balanced norm
 // instead of A's. A linearised mechanism mixes rows of size 1 (q' = q')
-// with stiffness over mass of 1e10 (beam_ritz(6)): unbalanced, its undamped
+// with stiffness over mass of 1.6e9 (beam_ritz(6)): unbalanced, its undamped
 // poles came out with real parts of 1e-6, balanced of 1e-11.
 Eigen::MatrixXd balanced(Eigen::MatrixXd A) {
   const Eigen::Index n = A.rows();

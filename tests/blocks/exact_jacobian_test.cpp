@@ -6,13 +6,17 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <sstream>
 #include <utility>
 #include <string>
 #include <vector>
 
+#include "blocks/arm_block.hpp"
 #include "blocks/beam/beam_ritz.hpp"
+#include "blocks/beam/beam_springs.hpp"
+#include "blocks/spring_beam.hpp"
 #include "blocks/beam/ritz_model.hpp"
 #include "tests/blocks/support/block_bench.hpp"
 #include "tests/blocks/support/jacobian_check.hpp"
@@ -60,14 +64,56 @@ TEST(ExactJacobian, BeamRitzAgreesWithTheStencilAtRandomStates) {
     bench.at("m") = 0.1;
     bench.at("g") = 9.81;
     ASSERT_EQ(bench.start(), "");
+    double worst = 0;
     for (int trial = 0; trial < 4; ++trial) {
       randomise(bench, rng, 0.05, 3);
       bench.at("theta") = 2 * trial - 3;  // large hub angles: gravity's sin and cos
       const test::JacobianComparison c = test::compare_jacobian(bench);
+      worst = std::max(worst, c.worst);
       EXPECT_TRUE(c.own) << "n = " << n;
       EXPECT_LT(c.worst, kAgree) << "n = " << n << " trial " << trial << "\nexact\n"
                                  << c.exact << "\nstencil\n" << c.stencil;
     }
+    std::printf("  beam_ritz(%d)     worst row error against the stencil %.1e\n", n, worst);
+  }
+}
+
+// The chains: beam_springs on its hub, springbeam clamped (both over
+// blocks/beam/spring_chain), and the arm block's thesis arm and a table with
+// a prismatic joint and twists, with every joint term and gravity.
+TEST(ExactJacobian, ChainsAgreeWithTheStencilAtRandomStates) {
+  std::mt19937 rng(17);
+  std::string error;
+  struct Case {
+    std::string name;
+    std::unique_ptr<interp::Block> block;
+    std::vector<std::pair<std::string, double>> set;
+    double pos, vel;
+  };
+  std::vector<Case> cases;
+  cases.push_back({"beam_springs(6)", BeamSpringsBlock::make({"6"}, error),
+                   {{"eta", 1e-3}, {"m", 0.1}, {"g", 9.81}}, 0.3, 3});
+  cases.push_back({"beam_springs(1)", BeamSpringsBlock::make({"1"}, error), {{"g", 9.81}}, 0.3, 3});
+  cases.push_back({"springbeam(5)", SpringBeamBlock::make({"5"}, error), {{"eta", 1e-4}}, 0.3, 3});
+  cases.push_back({"arm", ArmBlock::make({}, error),
+                   {{"b1", 0.3}, {"k2", 5}, {"r2", 0.2}, {"c3", 0.1}, {"me", 0.5}}, 1.5, 2});
+  const std::string table = std::string(CLYDE_SOURCE_DIR) + "/tests/blocks/arms/slide3.dh";
+  cases.push_back({"arm slide3", ArmBlock::make({table}, error), {{"me", 0.2}}, 0.8, 1});
+  for (Case& c : cases) {
+    ASSERT_TRUE(c.block) << c.name << ": " << error;
+    test::BlockBench bench(std::move(c.block));
+    for (const auto& [name, value] : c.set) bench.at(name) = value;
+    ASSERT_EQ(bench.start(), "") << c.name;
+    double worst = 0;
+    for (int trial = 0; trial < 3; ++trial) {
+      randomise(bench, rng, c.pos, c.vel);
+      const test::JacobianComparison r = test::compare_jacobian(bench);
+      worst = std::max(worst, r.worst);
+      EXPECT_TRUE(r.own) << c.name;
+      EXPECT_LT(r.worst, kAgree) << c.name << " trial " << trial << "\nexact\n"
+                                 << r.exact << "\nstencil\n" << r.stencil;
+    }
+    std::printf("  %-16s worst row error against the stencil %.1e\n", c.name.c_str(), worst);
   }
 }
 

@@ -36,7 +36,7 @@ JacobianComparison compare_jacobian(BlockBench& bench) {
     for (Eigen::Index v = 0; v < nv; ++v) {
       const BlockVarKind k = vars[static_cast<size_t>(v)].kind;
       if (k != BlockVarKind::State && k != BlockVarKind::Input) continue;
-      const double x = at[static_cast<size_t>(v)], h = 1e-3 * std::max(std::fabs(x), 1.0);
+      const double x = at[static_cast<size_t>(v)], h = 2e-4 * std::max(std::fabs(x), 1.0);
       auto shifted = [&](double by) {
         slots = at;
         slots[static_cast<size_t>(v)] = x + by * h;

@@ -19,8 +19,9 @@ struct JacobianComparison {
 };
 
 // The five-point stencil (f(-2h) - 8 f(-h) + 8 f(h) - f(2h)) / 12h with
-// h = 1e-3 max(|x|, 1): truncation O(h^4), rounding about 1e-13 of the
-// row's scale, so that it decides agreement to 1e-8.
+// h = 2e-4 max(|x|, 1): truncation O(h^4) (at 1e-3 it reached 1e-8 of the
+// three-link arm's rows at 2 rad/s), rounding about eps/h = 1e-12 of the
+// row's scale times the conditioning of the block's own solve.
 JacobianComparison compare_jacobian(BlockBench& bench);
 
 // The worst relative row error of `exact` against `stencil` as above.
