@@ -53,7 +53,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
 clyde_room(clyde_blocks_dyngen blocks/arm/symbolic
   SOURCES arm/symbolic/symbolic_table.cpp arm/symbolic/derive.cpp arm/symbolic/trig_form.cpp
-          arm/symbolic/coefficient_factor.cpp arm/symbolic/multiple_angles.cpp
+          arm/symbolic/coefficient_factor.cpp arm/symbolic/multiple_angles.cpp arm/symbolic/sparse_poly.cpp
           arm/symbolic/emit.cpp arm/symbolic/emit_cpp.cpp arm/symbolic/ritz_derive.cpp
           arm/symbolic/ritz_emit.cpp
           arm/symbolic/dyngen_tool.cpp

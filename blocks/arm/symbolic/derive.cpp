@@ -3,6 +3,8 @@
 // they can (the products of sines and cosines would otherwise nest).
 #include "blocks/arm/symbolic/derive.hpp"
 
+#include "blocks/arm/symbolic/sparse_poly.hpp"
+
 namespace clyde::blocks::arm::symbolic {
 
 using GiNaC::ex;
@@ -73,86 +75,149 @@ ex diff_q(const ex& e, int i) {
   return xp(-js.s * e.diff(js.c) + js.c * e.diff(js.s) + e.diff(js.q));
 }
 
+// Newton-Euler over sparse_poly.hpp's polynomials: the same recursion as
+// GiNaC would do it, without GiNaC's expand() of every product (six links:
+// 0.8 s of a 1.15 s generation before).
+using PVec = std::array<Poly, 3>;
+using PMat = std::array<PVec, 3>;
+
+PVec padd(const PVec& a, const PVec& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+PVec pscale(const Poly& k, const PVec& a) { return {k * a[0], k * a[1], k * a[2]}; }
+PVec pcross(const PVec& a, const PVec& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+Poly pdot(const PVec& a, const PVec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+PVec pmul(const PMat& m, const PVec& v) { return {pdot(m[0], v), pdot(m[1], v), pdot(m[2], v)}; }
+PVec pmul_t(const PMat& m, const PVec& v) {  // m' v
+  PVec out;
+  for (int j = 0; j < 3; ++j) out[j] = m[0][j] * v[0] + m[1][j] * v[1] + m[2][j] * v[2];
+  return out;
+}
+
+// The atoms of a chain's derivation: the joint variables, then every atom
+// of the table's entries (kinematics as kinematics() builds them).
+struct Ring {
+  Atoms atoms;
+  std::vector<std::pair<std::size_t, std::size_t>> cs;  // (c_i, s_i)
+  std::size_t w = 0;
+  Poly of(const ex& e) const { return from_ex(e, atoms); }
+  PVec of(const Vec3& v) const { return {of(v[0]), of(v[1]), of(v[2])}; }
+  PMat of(const Mat3& m) const { return {of(m[0]), of(m[1]), of(m[2])}; }
+  Poly reduce(const Poly& p) const { return p.reduce_sine_squares(cs); }
+  PVec reduce(const PVec& v) const { return {reduce(v[0]), reduce(v[1]), reduce(v[2])}; }
+  std::size_t index(const ex& atom) const { return static_cast<std::size_t>(atoms.index(atom)); }
+};
+
 Dynamics newton_euler(const SymChain& ch) {
   const int n = ch.joints();
+  const auto nn = static_cast<std::size_t>(n);
   std::vector<JointKinematics> k;
   for (int i = 0; i < n; ++i) k.push_back(kinematics(ch.links[static_cast<std::size_t>(i)], i + 1));
-  std::vector<Vec3> F(static_cast<std::size_t>(n)), N(static_cast<std::size_t>(n)),
-      vd_all(static_cast<std::size_t>(n)), w_all(static_cast<std::size_t>(n)),
-      wd_all(static_cast<std::size_t>(n));
-  Vec3 w{0, 0, 0}, wd{0, 0, 0};
-  Vec3 vd = scale(-1, ch.gravity);  // gravity as an upward acceleration of the base
-  for (int i = 0; i < n; ++i) {
-    const SymLink& l = ch.links[static_cast<std::size_t>(i)];
-    const JointKinematics& j = k[static_cast<std::size_t>(i)];
-    const JointSymbols& js = joint(i + 1);
-    const Vec3 z{0, 0, 1};
-    Vec3 w1, wd1, vd1;
+  Ring r;
+  for (int i = 1; i <= n; ++i) {
+    const JointSymbols& js = joint(i);
+    for (const ex& s : {ex(js.c), ex(js.s), ex(js.q), ex(js.qd), ex(js.qdd)}) r.atoms.add(s);
+  }
+  auto collect = [&](const Vec3& v) {
+    for (const ex& e : v) r.atoms.collect(e);
+  };
+  for (std::size_t i = 0; i < nn; ++i) {
+    const SymLink& l = ch.links[i];
+    for (const Vec3& row : k[i].rot) collect(row);
+    collect(k[i].p_star);
+    collect(k[i].axis);
+    collect(l.com);
+    for (const Vec3& row : l.inertia) collect(row);
+    for (const ex& e : {l.mass, l.friction, l.damper, l.spring, l.rest}) r.atoms.collect(e);
+  }
+  collect(ch.gravity);
+  collect(ch.end_point);
+  r.atoms.collect(ch.end_mass);
+  r.w = r.atoms.size();
+  for (int i = 1; i <= n; ++i) r.cs.emplace_back(r.index(joint(i).c), r.index(joint(i).s));
+
+  struct PJoint {
+    PMat rot;
+    PVec p_star, axis;
+  };
+  std::vector<PJoint> pk;
+  for (const JointKinematics& j : k) pk.push_back({r.of(j.rot), r.of(j.p_star), r.of(j.axis)});
+  const Poly zero(r.w);
+  const PVec z{zero, zero, Poly::constant(r.w, 1)};
+  std::vector<PVec> F(nn), N(nn), vd_all(nn), w_all(nn), wd_all(nn);
+  PVec w{zero, zero, zero}, wd{zero, zero, zero};
+  PVec vd = r.of(ch.gravity);  // gravity as an upward acceleration of the base
+  for (Poly& p : vd) p = -p;
+  for (std::size_t i = 0; i < nn; ++i) {
+    const SymLink& l = ch.links[i];
+    const PJoint& j = pk[i];
+    const JointSymbols& js = joint(static_cast<int>(i) + 1);
+    const Poly qd = r.of(js.qd), qdd = r.of(js.qdd);
+    PVec w1, wd1, vd1;
     if (!l.prismatic) {
-      w1 = xp(mul_t(j.rot, add(w, scale(js.qd, z))));                                   // 2-1
-      wd1 = xp(mul_t(j.rot, add(add(wd, scale(js.qdd, z)), scale(js.qd, cross(w, z)))));  // 2-3
-      vd1 = xp(add(add(cross(wd1, j.p_star), cross(w1, cross(w1, j.p_star))),
-                       mul_t(j.rot, vd)));  // 2-5
+      w1 = pmul_t(j.rot, padd(w, pscale(qd, z)));                                     // 2-1
+      wd1 = pmul_t(j.rot, padd(padd(wd, pscale(qdd, z)), pscale(qd, pcross(w, z))));  // 2-3
+      vd1 = padd(padd(pcross(wd1, j.p_star), pcross(w1, pcross(w1, j.p_star))), pmul_t(j.rot, vd));  // 2-5
     } else {
-      w1 = xp(mul_t(j.rot, w));    // 2-2
-      wd1 = xp(mul_t(j.rot, wd));  // 2-4
-      const Vec3 axis = j.axis;        // z_(i-1) in frame i
-      vd1 = xp(add(add(mul_t(j.rot, add(scale(js.qdd, z), vd)), cross(wd1, j.p_star)),
-                       add(scale(2 * js.qd, cross(w1, axis)), cross(w1, cross(w1, j.p_star)))));  // 2-6
+      w1 = pmul_t(j.rot, w);    // 2-2
+      wd1 = pmul_t(j.rot, wd);  // 2-4
+      vd1 = padd(padd(pmul_t(j.rot, padd(pscale(qdd, z), vd)), pcross(wd1, j.p_star)),
+                 padd(pscale(qd.scaled(2), pcross(w1, j.axis)), pcross(w1, pcross(w1, j.p_star))));  // 2-6
     }
     // sin^2 q_i -> 1 - cos^2 q_i at every link: the rotations make
-    // c_i^2 + s_i^2 pairs that would otherwise grow through the later links
-    // (five links: 2.1 s to 0.4 s).
-    w1 = reduce(w1, n);
-    wd1 = reduce(wd1, n);
-    vd1 = reduce(vd1, n);
-    const Vec3 ac = xp(add(add(cross(wd1, l.com), cross(w1, cross(w1, l.com))), vd1));  // 2-7
-    F[static_cast<std::size_t>(i)] = reduce(scale(l.mass, ac), n);                              // 2-8
-    N[static_cast<std::size_t>(i)] =
-        reduce(add(mul(l.inertia, wd1), cross(w1, mul(l.inertia, w1))), n);  // 2-9
+    // c_i^2 + s_i^2 pairs that would otherwise grow through the later links.
+    w1 = r.reduce(w1);
+    wd1 = r.reduce(wd1);
+    vd1 = r.reduce(vd1);
+    const PVec com = r.of(l.com);
+    const PMat inertia = r.of(l.inertia);
+    const PVec ac = padd(padd(pcross(wd1, com), pcross(w1, pcross(w1, com))), vd1);  // 2-7
+    F[i] = r.reduce(pscale(r.of(l.mass), ac));                                        // 2-8
+    N[i] = r.reduce(padd(pmul(inertia, wd1), pcross(w1, pmul(inertia, w1))));        // 2-9
     w = w1;
     wd = wd1;
     vd = vd1;
-    w_all[static_cast<std::size_t>(i)] = w1;
-    wd_all[static_cast<std::size_t>(i)] = wd1;
-    vd_all[static_cast<std::size_t>(i)] = vd1;
+    w_all[i] = w1;
+    wd_all[i] = wd1;
+    vd_all[i] = vd1;
+  }
+  std::vector<Poly> tau(nn);
+  PVec f{zero, zero, zero}, nm{zero, zero, zero};
+  for (std::size_t u = nn; u-- > 0;) {
+    const SymLink& l = ch.links[u];
+    const PJoint& j = pk[u];
+    PVec f1 = F[u];
+    PVec n1 = padd(N[u], pcross(padd(j.p_star, r.of(l.com)), F[u]));
+    if (u == nn - 1 && !ch.end_mass.is_zero()) {
+      const PVec pe = r.of(ch.end_point);
+      const PVec ae = padd(padd(pcross(wd_all[u], pe), pcross(w_all[u], pcross(w_all[u], pe))), vd_all[u]);
+      const PVec fe = pscale(r.of(ch.end_mass), ae);
+      f1 = padd(f1, fe);
+      n1 = padd(n1, pcross(padd(j.p_star, pe), fe));
+    }
+    if (u < nn - 1) {
+      const PJoint& next = pk[u + 1];
+      const PVec rf = pmul(next.rot, f);                        // f_(i+1) in frame i
+      f1 = padd(f1, rf);                                        // 2-10
+      n1 = padd(n1, padd(pmul(next.rot, nm), pcross(j.p_star, rf)));  // 2-11
+    }
+    f = r.reduce(f1);
+    nm = r.reduce(n1);
+    tau[u] = r.reduce(pdot(l.prismatic ? f : nm, j.axis) +
+                      r.of(joint_terms(l, static_cast<int>(u) + 1)));  // 2-12, 2-13
   }
   Dynamics out;
   out.n = n;
-  std::vector<ex> tau(static_cast<std::size_t>(n));
-  Vec3 f{0, 0, 0}, nm{0, 0, 0};
-  for (int i = n - 1; i >= 0; --i) {
-    const auto u = static_cast<std::size_t>(i);
-    const SymLink& l = ch.links[u];
-    const JointKinematics& j = k[u];
-    Vec3 f1 = F[u];
-    Vec3 n1 = add(N[u], cross(add(j.p_star, l.com), F[u]));
-    if (i == n - 1 && !ch.end_mass.is_zero()) {
-      const Vec3& pe = ch.end_point;
-      const Vec3 ae = add(add(cross(wd_all[u], pe), cross(w_all[u], cross(w_all[u], pe))), vd_all[u]);
-      const Vec3 fe = scale(ch.end_mass, ae);
-      f1 = add(f1, fe);
-      n1 = add(n1, cross(add(j.p_star, pe), fe));
+  out.m.resize(nn * nn);
+  out.q.resize(nn);
+  for (std::size_t i = 0; i < nn; ++i) {
+    Poly rest = tau[i];
+    for (std::size_t jj = 0; jj < nn; ++jj) {
+      const std::size_t qdd = r.index(joint(static_cast<int>(jj) + 1).qdd);
+      out.m[i * nn + jj] = to_ex(tau[i].coefficient(qdd, 1), r.atoms);
+      rest = rest.coefficient(qdd, 0);
     }
-    if (i < n - 1) {
-      const JointKinematics& next = k[u + 1];
-      const Vec3 rf = mul(next.rot, f);  // f_(i+1) in frame i
-      f1 = add(f1, rf);                                                      // 2-10
-      n1 = add(n1, add(mul(next.rot, nm), cross(j.p_star, rf)));             // 2-11
-    }
-    f = reduce(f1, n);
-    nm = reduce(n1, n);
-    tau[u] = xp(dot(l.prismatic ? f : nm, j.axis) + joint_terms(l, i + 1));  // 2-12, 2-13
-  }
-  out.m.resize(static_cast<std::size_t>(n * n));
-  out.q.resize(static_cast<std::size_t>(n));
-  GiNaC::exmap zero_qdd;
-  for (int j = 0; j < n; ++j) zero_qdd[joint(j + 1).qdd] = 0;
-  for (int i = 0; i < n; ++i) {
-    const ex& t = tau[static_cast<std::size_t>(i)];
-    for (int j = 0; j < n; ++j)
-      out.m[static_cast<std::size_t>(i * n + j)] = reduce_trig(t.coeff(joint(j + 1).qdd, 1), n);
-    out.q[static_cast<std::size_t>(i)] = reduce_trig(t.subs(zero_qdd), n);
+    out.q[i] = to_ex(rest, r.atoms);
   }
   return out;
 }
