@@ -1,6 +1,7 @@
 // The monomial rewrite of multiple_angles.hpp.
 #include "blocks/arm/symbolic/multiple_angles.hpp"
 
+#include "blocks/arm/symbolic/sparse_poly.hpp"
 #include "blocks/arm/symbolic/symbolic_table.hpp"
 
 namespace clyde::blocks::arm::symbolic {
@@ -13,7 +14,7 @@ namespace {
 // c^a s^b = i^-b * sum over k of r_k z^k, z = e^(i q): from
 // (z + 1/z)^a (z - 1/z)^b / (2^(a+b) i^b), r_k = 2^-(a+b) * sum of
 // C(a,j) C(b,l) (-1)^(b-l) over 2j - a + 2l - b = k.
-using Series = std::vector<std::pair<int, numeric>>;
+using Series = std::vector<std::pair<int, cln::cl_RA>>;
 
 const Series& series(int a, int b) {
   static std::map<std::pair<int, int>, Series> cache;
@@ -29,97 +30,100 @@ const Series& series(int a, int b) {
     }
   Series s;
   for (const auto& [k, x] : r)
-    if (!x.is_zero()) s.emplace_back(k, x);
+    if (!x.is_zero()) s.emplace_back(k, cln::the<cln::cl_RA>(x.to_cl_N()));
   return cache[key] = s;
 }
 
-struct Monomial {
-  std::vector<int> a, b;  // exponents of c_i, s_i
-  ex rest = 1;
+// The cosine and sine coefficients of one k, as terms of polynomials in
+// the atoms other than c_i, s_i (rows with the c_i, s_i bytes zero).
+struct Collected {
+  std::vector<std::uint8_t> cos_rows, sin_rows;
+  std::vector<cln::cl_RA> cos, sin;
 };
 
-bool split(const ex& term, int n, Monomial& m) {
-  m.a.assign(static_cast<std::size_t>(n), 0);
-  m.b.assign(static_cast<std::size_t>(n), 0);
-  GiNaC::exvector rest;
-  auto one = [&](const ex& f) {
-    const ex base = GiNaC::is_a<GiNaC::power>(f) ? f.op(0) : f;
-    for (int i = 1; i <= n; ++i) {
-      const bool c = base.is_equal(joint(i).c), s = base.is_equal(joint(i).s);
-      if (!c && !s) continue;
-      const ex x = GiNaC::is_a<GiNaC::power>(f) ? f.op(1) : ex(1);
-      if (!GiNaC::is_a<numeric>(x) || !GiNaC::ex_to<numeric>(x).is_pos_integer()) return false;
-      (c ? m.a : m.b)[static_cast<std::size_t>(i - 1)] += GiNaC::ex_to<numeric>(x).to_int();
-      return true;
-    }
-    {
-      using namespace GiNaC;  // is_ex_the_function names the function unqualified
-      if (is_ex_the_function(f, cos) || is_ex_the_function(f, sin)) return false;
-    }
-    rest.push_back(f);
-    return true;
-  };
-  bool ok = true;
-  if (GiNaC::is_a<GiNaC::mul>(term))
-    for (std::size_t j = 0; j < term.nops(); ++j) ok = one(term.op(j)) && ok;
-  else
-    ok = one(term);
-  m.rest = GiNaC::mul(rest);
-  return ok;
-}
+struct Rewrite {
+  int n;
+  std::size_t w;
+  std::vector<int> a, b;      // exponents of c_i, s_i in the current term
+  const std::uint8_t* rest;  // its row, c_i and s_i cleared
+  std::vector<int> k;
+  std::map<std::vector<int>, Collected>* out;
 
-struct Sums {
-  GiNaC::exvector cos, sin;
+  // The products of the joints' series from joint i on, k's first nonzero
+  // entry kept positive (`started`: an earlier entry is nonzero already).
+  void expand(int i, bool started, const cln::cl_RA& r, int sine_power) {
+    if (i == n) {
+      // C_k = rest r i^-B; the real form of C_k z^k + conj(C_k) z^-k is
+      // 2 Re C_k cos(k.q) - 2 Im C_k sin(k.q) (Re C_0 alone for k = 0).
+      const int quarter = sine_power % 4;  // i^-B: 1, -i, -1, i
+      const cln::cl_RA twice = started ? 2 : 1;
+      if (quarter % 2 == 0) {
+        Collected& c = (*out)[k];
+        c.cos_rows.insert(c.cos_rows.end(), rest, rest + w);
+        c.cos.push_back(quarter == 0 ? cln::cl_RA(twice * r) : cln::cl_RA(-twice * r));
+      } else if (started) {
+        Collected& c = (*out)[k];
+        c.sin_rows.insert(c.sin_rows.end(), rest, rest + w);
+        c.sin.push_back(quarter == 1 ? cln::cl_RA(twice * r) : cln::cl_RA(-twice * r));
+      }
+      return;
+    }
+    const auto u = static_cast<std::size_t>(i);
+    for (const auto& [ki, ri] : series(a[u], b[u])) {
+      if (!started && ki < 0) continue;
+      k[u] = ki;
+      expand(i + 1, started || ki > 0, r * ri, sine_power + b[u]);
+    }
+    k[u] = 0;
+  }
 };
 
-// The products of the joints' series from joint i on, k's first nonzero
-// entry kept positive (`started`: an earlier entry is nonzero already).
-void expand(const Monomial& m, int i, bool started, std::vector<int>& k, const numeric& r, int sine_power,
-            std::map<std::vector<int>, Sums>& out) {
-  const auto n = static_cast<int>(m.a.size());
-  if (i == n) {
-    // C_k = rest r i^-B; the real form of C_k z^k + conj(C_k) z^-k is
-    // 2 Re C_k cos(k.q) - 2 Im C_k sin(k.q) (Re C_0 alone for k = 0).
-    const int quarter = sine_power % 4;  // i^-B: 1, -i, -1, i
-    const numeric twice = started ? 2 : 1;
-    Sums& s = out[k];
-    if (quarter % 2 == 0) {
-      s.cos.push_back(m.rest * (twice * r * (quarter == 0 ? 1 : -1)));
-    } else if (started) {
-      s.sin.push_back(m.rest * (twice * r * (quarter == 1 ? 1 : -1)));
-    }
-    return;
+// An atom that holds a joint's angle other than as c_i or s_i (cos q_1 as a
+// function, c_1^-1): the monomial rewrite does not apply.
+bool holds_joint(const ex& atom, int n) {
+  if (GiNaC::is_a<GiNaC::symbol>(atom)) return false;  // q_i of a prismatic joint is a length
+  for (int i = 1; i <= n; ++i) {
+    const JointSymbols& js = joint(i);
+    if (atom.has(js.c) || atom.has(js.s) || atom.has(js.q)) return true;
   }
-  const auto u = static_cast<std::size_t>(i);
-  for (const auto& [ki, ri] : series(m.a[u], m.b[u])) {
-    if (!started && ki < 0) continue;
-    k[u] = ki;
-    expand(m, i + 1, started || ki > 0, k, r * ri, sine_power + m.b[u], out);
-  }
-  k[u] = 0;
+  using namespace GiNaC;  // is_ex_the_function names the function unqualified
+  return is_ex_the_function(atom, cos) || is_ex_the_function(atom, sin);
 }
 
 }  // namespace
 
 std::optional<std::map<std::vector<int>, AngleCoefficients>> multiple_angles(const ex& e, int n) {
-  std::map<std::vector<int>, Sums> sums;
-  std::vector<int> k(static_cast<std::size_t>(n), 0);
-  auto add_term = [&](const ex& t) {
-    Monomial m;
-    if (!split(t, n, m)) return false;
-    expand(m, 0, false, k, 1, 0, sums);
-    return true;
-  };
-  if (GiNaC::is_a<GiNaC::add>(e)) {
-    for (std::size_t j = 0; j < e.nops(); ++j)
-      if (!add_term(e.op(j))) return std::nullopt;
-  } else if (!e.is_zero() && !add_term(e)) {
-    return std::nullopt;
+  Atoms atoms;
+  for (int i = 1; i <= n; ++i) {
+    atoms.add(joint(i).c);
+    atoms.add(joint(i).s);
+  }
+  atoms.collect(e);
+  const auto joint_atoms = static_cast<std::size_t>(2 * n);
+  for (std::size_t i = joint_atoms; i < atoms.size(); ++i)
+    if (holds_joint(atoms.atom(i), n)) return std::nullopt;
+  const Poly p = from_ex(e, atoms);
+  const std::size_t w = atoms.size();
+  std::map<std::vector<int>, Collected> by_k;
+  Rewrite rw{n, w, std::vector<int>(static_cast<std::size_t>(n)), std::vector<int>(static_cast<std::size_t>(n)),
+             nullptr, std::vector<int>(static_cast<std::size_t>(n), 0), &by_k};
+  std::vector<std::uint8_t> rest(w);
+  for (std::size_t t = 0; t < p.size(); ++t) {
+    std::copy(p.row(t), p.row(t) + w, rest.begin());
+    for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i) {
+      rw.a[i] = rest[2 * i];
+      rw.b[i] = rest[2 * i + 1];
+      rest[2 * i] = rest[2 * i + 1] = 0;
+    }
+    rw.rest = rest.data();
+    rw.expand(0, false, p.coeff(t), 0);
   }
   std::map<std::vector<int>, AngleCoefficients> out;
-  for (auto& [key, s] : sums) {
-    AngleCoefficients c{ex(GiNaC::add(s.cos)).expand(), ex(GiNaC::add(s.sin)).expand()};
-    if (!c.cos.is_zero() || !c.sin.is_zero()) out.emplace(key, std::move(c));
+  for (auto& [key, c] : by_k) {
+    const Poly pc = Poly::from_terms(w, std::move(c.cos_rows), std::move(c.cos));
+    const Poly ps = Poly::from_terms(w, std::move(c.sin_rows), std::move(c.sin));
+    if (pc.is_zero() && ps.is_zero()) continue;
+    out.emplace(key, AngleCoefficients{to_ex(pc, atoms), to_ex(ps, atoms)});
   }
   return out;
 }
