@@ -1,6 +1,8 @@
 // The monomial rewrite of multiple_angles.hpp.
 #include "blocks/arm/symbolic/multiple_angles.hpp"
 
+#include <unordered_map>
+
 #include "blocks/arm/symbolic/sparse_poly.hpp"
 #include "blocks/arm/symbolic/symbolic_table.hpp"
 
@@ -41,13 +43,22 @@ struct Collected {
   std::vector<cln::cl_RA> cos, sin;
 };
 
+struct KHash {
+  std::size_t operator()(const std::vector<int>& k) const {
+    std::size_t h = 0;
+    for (int x : k) h = h * 31 + static_cast<std::size_t>(x + 1024);
+    return h;
+  }
+};
+using ByK = std::unordered_map<std::vector<int>, Collected, KHash>;
+
 struct Rewrite {
   int n;
   std::size_t w;
   std::vector<int> a, b;      // exponents of c_i, s_i in the current term
   const std::uint8_t* rest;  // its row, c_i and s_i cleared
   std::vector<int> k;
-  std::map<std::vector<int>, Collected>* out;
+  ByK* out;
 
   // The products of the joints' series from joint i on, k's first nonzero
   // entry kept positive (`started`: an earlier entry is nonzero already).
@@ -104,7 +115,7 @@ std::optional<std::map<std::vector<int>, AngleCoefficients>> multiple_angles(con
     if (holds_joint(atoms.atom(i), n)) return std::nullopt;
   const Poly p = from_ex(e, atoms);
   const std::size_t w = atoms.size();
-  std::map<std::vector<int>, Collected> by_k;
+  ByK by_k;
   Rewrite rw{n, w, std::vector<int>(static_cast<std::size_t>(n)), std::vector<int>(static_cast<std::size_t>(n)),
              nullptr, std::vector<int>(static_cast<std::size_t>(n), 0), &by_k};
   std::vector<std::uint8_t> rest(w);

@@ -13,12 +13,12 @@ using GiNaC::ex;
 namespace {
 
 bool positive_integer_power(const ex& e) {
-  return GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(1)) &&
+  return GiNaC::is_exactly_a<GiNaC::power>(e) && GiNaC::is_exactly_a<GiNaC::numeric>(e.op(1)) &&
          GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_pos_integer();
 }
 
 bool rational(const ex& e) {
-  return GiNaC::is_a<GiNaC::numeric>(e) && GiNaC::ex_to<GiNaC::numeric>(e).is_rational();
+  return GiNaC::is_exactly_a<GiNaC::numeric>(e) && GiNaC::ex_to<GiNaC::numeric>(e).is_rational();
 }
 
 cln::cl_RA to_cl(const GiNaC::numeric& x) { return cln::the<cln::cl_RA>(x.to_cl_N()); }
@@ -28,17 +28,22 @@ int compare(const std::uint8_t* a, const std::uint8_t* b, std::size_t w) { retur
 }  // namespace
 
 void Atoms::add(const ex& atom) {
-  if (index_.emplace(atom, static_cast<int>(atoms_.size())).second) atoms_.push_back(atom);
+  if (index(atom) >= 0) return;
+  index_[atom.gethash()].push_back(static_cast<int>(atoms_.size()));
+  atoms_.push_back(atom);
 }
 
 int Atoms::index(const ex& atom) const {
-  const auto it = index_.find(atom);
-  return it == index_.end() ? -1 : it->second;
+  const auto it = index_.find(atom.gethash());
+  if (it == index_.end()) return -1;
+  for (int i : it->second)
+    if (atoms_[static_cast<std::size_t>(i)].is_equal(atom)) return i;
+  return -1;
 }
 
 void Atoms::collect(const ex& e) {
   if (rational(e)) return;
-  if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
+  if (GiNaC::is_exactly_a<GiNaC::add>(e) || GiNaC::is_exactly_a<GiNaC::mul>(e)) {
     for (std::size_t i = 0; i < e.nops(); ++i) collect(e.op(i));
   } else if (positive_integer_power(e)) {
     collect(e.op(0));
@@ -228,18 +233,62 @@ Poly Poly::reduce_sine_squares(const std::vector<std::pair<std::size_t, std::siz
   return from_terms(w_, std::move(rows), std::move(coeffs));
 }
 
+namespace {
+
+// A term of an expanded sum (number times powers of atoms) written into
+// `row` and `c` directly; false when one of its factors is not an atom or
+// a power of one.
+bool monomial_row(const ex& t, const Atoms& atoms, std::uint8_t* row, cln::cl_RA& c) {
+  auto one = [&](const ex& f) {
+    if (rational(f)) {
+      c = c * to_cl(GiNaC::ex_to<GiNaC::numeric>(f));
+      return true;
+    }
+    int k = 1, i = atoms.index(f);
+    if (i < 0 && positive_integer_power(f)) {
+      k = GiNaC::ex_to<GiNaC::numeric>(f.op(1)).to_int();
+      i = atoms.index(f.op(0));
+    }
+    if (i < 0 || k + row[i] > 255) return false;
+    row[i] = static_cast<std::uint8_t>(row[i] + k);
+    return true;
+  };
+  if (!GiNaC::is_exactly_a<GiNaC::mul>(t)) return one(t);
+  for (std::size_t i = 0; i < t.nops(); ++i)
+    if (!one(t.op(i))) return false;
+  return true;
+}
+
+}  // namespace
+
 Poly from_ex(const ex& e, const Atoms& atoms) {
   const std::size_t w = atoms.size();
   if (rational(e)) return Poly::constant(w, to_cl(GiNaC::ex_to<GiNaC::numeric>(e)));
-  if (GiNaC::is_a<GiNaC::add>(e)) {
-    // Pairwise, a balanced tree: one merge after another would be
-    // quadratic in the number of terms.
-    std::vector<Poly> parts;
-    parts.reserve(e.nops());
-    for (std::size_t i = 0; i < e.nops(); ++i) parts.push_back(from_ex(e.op(i), atoms));
-    return sum(std::move(parts), w);
+  if (GiNaC::is_exactly_a<GiNaC::add>(e)) {
+    // The terms that are monomials straight into rows, the others
+    // converted and appended; then sorted once.
+    std::vector<std::uint8_t> rows;
+    std::vector<cln::cl_RA> coeffs;
+    rows.reserve(e.nops() * w);
+    coeffs.reserve(e.nops());
+    for (std::size_t i = 0; i < e.nops(); ++i) {
+      const ex t = e.op(i);
+      rows.resize(rows.size() + w, 0);
+      cln::cl_RA c = 1;
+      if (monomial_row(t, atoms, rows.data() + rows.size() - w, c)) {
+        coeffs.push_back(c);
+        continue;
+      }
+      rows.resize(rows.size() - w);
+      const Poly p = from_ex(t, atoms);
+      for (std::size_t u = 0; u < p.size(); ++u) {
+        rows.insert(rows.end(), p.row(u), p.row(u) + w);
+        coeffs.push_back(p.coeff(u));
+      }
+    }
+    return Poly::from_terms(w, std::move(rows), std::move(coeffs));
   }
-  if (GiNaC::is_a<GiNaC::mul>(e)) {
+  if (GiNaC::is_exactly_a<GiNaC::mul>(e)) {
     Poly p = Poly::constant(w, 1);
     for (std::size_t i = 0; i < e.nops(); ++i) p = p * from_ex(e.op(i), atoms);
     return p;

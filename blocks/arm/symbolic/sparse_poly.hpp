@@ -13,7 +13,7 @@
 #include <ginac/ginac.h>
 
 #include <cstdint>
-#include <map>
+#include <unordered_map>
 #include <vector>
 
 namespace clyde::blocks::arm::symbolic {
@@ -31,7 +31,9 @@ class Atoms {
   std::size_t size() const { return atoms_.size(); }
 
  private:
-  std::map<GiNaC::ex, int, GiNaC::ex_is_less> index_;
+  // By GiNaC's hash, then is_equal: a map ordered by ex_is_less compares
+  // through dynamic casts, which cost more than the rest of a conversion.
+  std::unordered_map<unsigned, std::vector<int>> index_;
   std::vector<GiNaC::ex> atoms_;
 };
 
