@@ -100,15 +100,15 @@ if(CLYDE_BENCH)
   target_link_libraries(ritz_bench PRIVATE clyde_blocks_dyngen benchmark::benchmark)
   add_test(NAME bench.ritz COMMAND ritz_bench --benchmark_min_time=0.01)
   set_tests_properties(bench.ritz PROPERTIES LABELS bench)
-  # dyngen against SymPy's KanesMethod on the same arms, 2..5 links here, 6
-  # with a sixth argument 6 (docs/reproduction.md's table) (Debian's
-  # python3-sympy; skipped with a message without it): times, ratios, and
-  # SymPy's M and Q against dyngen's at a random state. 120 s a size for
-  # SymPy; fails when dyngen is less than 10 times faster than SymPy's
-  # expanded derivation, or when the numbers disagree.
+  # dyngen against SymPy's KanesMethod on the same arms, 2..6 links
+  # (docs/reproduction.md's table) (Debian's python3-sympy; skipped with a
+  # message without it): times, ratios, and SymPy's M and Q against
+  # dyngen's at a random state. 120 s a size for SymPy; fails when dyngen is
+  # less than 10 times faster than SymPy's raw (unexpanded) derivation, or
+  # when the numbers disagree.
   add_test(NAME bench.dyngen_sympy
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sympy/dyngen_against_sympy.py
-                   $<TARGET_FILE:clyde> $<TARGET_FILE:dyngen_bench> 120 10 5)
+                   $<TARGET_FILE:clyde> $<TARGET_FILE:dyngen_bench> 120 10 6)
   set_tests_properties(bench.dyngen_sympy PROPERTIES LABELS bench SKIP_RETURN_CODE 77 TIMEOUT 1500)
   # dyngen's generated C++ against the arm block's CRBA + RNEA and ABA.
   add_executable(dyngen_cpp_bench bench/dyngen_cpp_bench.cpp blocks/support/random_chain.cpp)

@@ -15,9 +15,9 @@ returns, unsimplified (nested products, which cost nothing to simplify
 because nothing is); expanded, raw plus sympy.expand of every entry, the
 canonical polynomial form dyngen's derivation also reaches before it
 rewrites it in multiple angles. The target (dyngen at least MIN_RATIO
-times faster) is checked on the expanded time, like for like; the raw
-ratio is printed beside it. A size SymPy does not finish within the limit
-counts as above it.
+times faster) is checked on the raw time, the harder of the two (the
+expanded one is longer still). A size SymPy does not finish within the
+limit counts as above it.
 
 Then, for every size SymPy derived, its M and Q against dyngen's text
 (`clyde dyngen TABLE`, parsed by SymPy) at a random state and random
@@ -197,8 +197,7 @@ def main():
     clyde, bench = sys.argv[1], sys.argv[2]
     limit = float(sys.argv[3]) if len(sys.argv) > 3 else 120.0
     min_ratio = float(sys.argv[4]) if len(sys.argv) > 4 else 10.0
-    # The largest chain (6 by default); CTest stops at 5, since SymPy's
-    # six links alone take over half a minute.
+    # The largest chain (6 by default).
     largest = int(sys.argv[5]) if len(sys.argv) > 5 else SIZES[-1]
     mine = dyngen_times(bench)
     rng = random.Random(12)
@@ -233,11 +232,12 @@ def main():
                 if worst > 1e-9:
                     failures.append(f"{n} links: SymPy's M and Q differ from dyngen's by {worst:.2e} (relative)")
             print(" ".join(cells), flush=True)
-            # The target is on the like-for-like times: both derivations in
-            # expanded form (dyngen's then also rewritten and printed).
-            if expanded is not None and expanded[0] / d < min_ratio:
-                failures.append(f"{n} links: dyngen only {expanded[0] / d:.1f} times faster than SymPy "
-                                f"with its entries expanded (target {min_ratio:g})")
+            # The target is on SymPy's raw time, its unsimplified Kane
+            # equations: dyngen's time includes its expansion, multiple-angle
+            # form and text, SymPy's nothing past the derivation.
+            if raw is not None and raw[0] / d < min_ratio:
+                failures.append(f"{n} links: dyngen only {raw[0] / d:.1f} times faster than SymPy's "
+                                f"raw Kane equations (target {min_ratio:g})")
     for f in failures:
         print("FAIL: " + f)
     return 1 if failures else 0

@@ -155,7 +155,10 @@ std::optional<interp::ToolError> run(std::string_view args, std::ostream& out) {
           << d.n << '\n';
     return std::nullopt;
   }
-  write_entries(d, method, output == Output::Latex ? Style::Latex : Style::Clyde, out);
+  // The Ritz link's coordinates are q_k in LaTeX too: past q1 they are
+  // deflections, which \theta_k would call angles.
+  const Style latex = ritz ? Style::LatexQ : Style::Latex;
+  write_entries(d, method, output == Output::Latex ? latex : Style::Clyde, out);
   return std::nullopt;
 }
 

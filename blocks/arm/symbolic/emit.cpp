@@ -13,7 +13,7 @@ std::string idx(int i) { return std::to_string(i + 1); }
 
 void entry(std::ostream& out, Style style, const std::string& name, const GiNaC::ex& e, int n) {
   const std::string f = format(compact(e, n), style);
-  if (style == Style::Latex)
+  if (is_latex(style))
     out << name << " &= " << f << " \\\\\n";
   else
     out << name << " = " << f << '\n';
@@ -25,14 +25,14 @@ void write_entries(const Dynamics& d, Method method, Style style, std::ostream& 
   const int n = d.n;
   const bool le = method == Method::LagrangeEuler;
   auto name2 = [&](const char* m, int i, int j) {
-    return style == Style::Latex ? std::string(m) + "_{" + idx(i) + idx(j) + "}"
+    return is_latex(style) ? std::string(m) + "_{" + idx(i) + idx(j) + "}"
                                  : std::string(m) + "(" + idx(i) + "," + idx(j) + ")";
   };
   auto name1 = [&](const char* m, int i) {
-    return style == Style::Latex ? std::string(m) + "_{" + idx(i) + "}"
+    return is_latex(style) ? std::string(m) + "_{" + idx(i) + "}"
                                  : std::string(m) + "(" + idx(i) + ")";
   };
-  if (style == Style::Latex) out << "\\begin{align*}\n";
+  if (is_latex(style)) out << "\\begin{align*}\n";
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) entry(out, style, name2(le ? "D" : "M", i, j), d.M(i, j), n);
   if (le) {
@@ -42,7 +42,7 @@ void write_entries(const Dynamics& d, Method method, Style style, std::ostream& 
     for (int i = 0; i < n; ++i) entry(out, style, name1("C", i), d.c[static_cast<std::size_t>(i)], n);
   }
   for (int i = 0; i < n; ++i) entry(out, style, name1("Q", i), d.q[static_cast<std::size_t>(i)], n);
-  if (style == Style::Latex) out << "\\end{align*}\n";
+  if (is_latex(style)) out << "\\end{align*}\n";
 }
 
 namespace {

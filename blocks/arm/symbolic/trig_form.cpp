@@ -53,6 +53,7 @@ std::string text_of(const ex& e, Style style);
 // the factors' signs).
 ex shortest(const ex& e, int joints) {
   const ex f = factor_coefficient(e, joints);
+  if (f.is_equal(e)) return e;  // nothing factored: no texts to compare
   return text_of(f, Style::Clyde).size() < text_of(e, Style::Clyde).size() ? f : e;
 }
 
@@ -72,15 +73,18 @@ std::string angle_text(const std::vector<int>& k, Style style) {
     if (m == 0) continue;
     if (m < 0) inner += "-";
     else if (terms) inner += "+";
-    const bool latex = style == Style::Latex;
+    const bool latex = is_latex(style);
     if (std::abs(m) != 1) inner += std::to_string(std::abs(m)) + (latex ? "" : "*");
     const std::string k1 = std::to_string(i + 1);
-    inner += latex ? "\\theta_{" + k1 + "}" : style == Style::System ? "theta" + k1 : "q" + k1;
+    inner += style == Style::Latex    ? "\\theta_{" + k1 + "}"
+             : style == Style::LatexQ ? "q_{" + k1 + "}"
+             : style == Style::System ? "theta" + k1
+                                      : "q" + k1;
     ++terms;
   }
   if (g == 1) return inner;
   const std::string gs = std::to_string(g);
-  if (style != Style::Latex) return gs + "*" + (terms > 1 ? "(" + inner + ")" : inner);
+  if (!is_latex(style)) return gs + "*" + (terms > 1 ? "(" + inner + ")" : inner);
   return gs + (terms > 1 ? "(" + inner + ")" : inner);
 }
 
@@ -98,16 +102,22 @@ class Printer {
   std::string operator()(const ex& e) const { return text(e); }
 
  private:
-  bool latex() const { return style_ == Style::Latex; }
+  bool latex() const { return is_latex(style_); }
 
   std::string name(const GiNaC::symbol& s) const {
     const std::string n = s.get_name();
     for (int i = 1; i <= 12; ++i) {
       const std::string k = std::to_string(i);
       if (s.is_equal(joint(i).q))
-        return latex() ? "\\theta_{" + k + "}" : style_ == Style::System ? "theta" + k : n;
+        return style_ == Style::Latex    ? "\\theta_{" + k + "}"
+               : style_ == Style::LatexQ ? "q_{" + k + "}"
+               : style_ == Style::System ? "theta" + k
+                                         : n;
       if (s.is_equal(joint(i).qd))
-        return latex() ? "\\dot\\theta_{" + k + "}" : style_ == Style::System ? "thetadot" + k : n;
+        return style_ == Style::Latex    ? "\\dot\\theta_{" + k + "}"
+               : style_ == Style::LatexQ ? "\\dot{q}_{" + k + "}"
+               : style_ == Style::System ? "thetadot" + k
+                                         : n;
     }
     if (!latex()) return n;
     std::size_t k = 0;  // l2, I3X are l_{2}, I_{3X}: letters, then the subscript
@@ -380,7 +390,7 @@ std::string format(const CompactForm& f, Style style) {
     if (constant) {
       piece = c;
     } else {
-      const bool latex = style == Style::Latex;
+      const bool latex = is_latex(style);
       const std::string fn = !latex ? (t.sine ? "sin" : "cos") : (t.sine ? "\\sin" : "\\cos");
       const std::string arg = angle_text(t.k, style);
       const std::string trig = !latex || arg.find_first_of("+-(") != std::string::npos
@@ -398,7 +408,7 @@ std::string format(const CompactForm& f, Style style) {
   if (f.den == 1) return s;
   std::ostringstream d;
   d << f.den;
-  if (style == Style::Latex) return "\\frac{" + s + "}{" + d.str() + "}";
+  if (is_latex(style)) return "\\frac{" + s + "}{" + d.str() + "}";
   return (f.terms.size() > 1 || s.find_first_of("+-", 1) != std::string::npos ? "(" + s + ")" : s) +
          "/" + d.str();
 }

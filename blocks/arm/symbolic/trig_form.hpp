@@ -39,11 +39,15 @@ GiNaC::ex laurent(const GiNaC::ex& e, int joints);
 GiNaC::ex to_ex(const CompactForm& f);
 
 // Clyde: q1, qd1 as in the text output; System: theta1, thetadot1 as the
-// thesis's MQValue names them (Clyde's names ignore case, so q1 would be Q1).
-enum class Style { Clyde, System, Latex };
+// thesis's MQValue names them (Clyde's names ignore case, so q1 would be Q1);
+// Latex: q_i as \theta_i (joint angles); LatexQ: q_i as q_i, for the Ritz
+// link, whose coordinates past the first are deflections, not angles.
+enum class Style { Clyde, System, Latex, LatexQ };
+inline bool is_latex(Style s) { return s == Style::Latex || s == Style::LatexQ; }
 
 // "(4*m3*l2*l3*cos(q3)+...)/8" (Clyde's expression syntax, pi written
-// pi), or the LaTeX of it (q_i as \theta_i, q'_i as \dot\theta_i).
+// pi), or the LaTeX of it (q_i as \theta_i, q'_i as \dot\theta_i; LatexQ:
+// q_{i}, \dot{q}_{i}).
 std::string format(const CompactForm& f, Style style);
 
 // Operation count of an expression as written by format (each + - * / ^
