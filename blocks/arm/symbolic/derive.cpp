@@ -1,6 +1,8 @@
-// The two derivations of derive.hpp over exact expressions. Every
-// intermediate vector is expanded, so that cancellations happen as soon as
-// they can (the products of sines and cosines would otherwise nest).
+// The two derivations of derive.hpp over exact expressions: the table's
+// entries and each joint's kinematics in GiNaC, the recursions over
+// sparse_poly.hpp's polynomials. Every intermediate is expanded (a
+// sparse_poly always is), so that cancellations happen as soon as they can
+// (the products of sines and cosines would otherwise nest).
 #include "blocks/arm/symbolic/derive.hpp"
 
 #include "blocks/arm/symbolic/sparse_poly.hpp"
@@ -14,28 +16,6 @@ namespace {
 ex xp(const ex& e) { return e.expand(); }
 
 Vec3 xp(const Vec3& v) { return {xp(v[0]), xp(v[1]), xp(v[2])}; }
-// reduce_trig of each component (sin^2 q_i -> 1 - cos^2 q_i).
-Vec3 reduce(const Vec3& v, int n) { return {reduce_trig(v[0], n), reduce_trig(v[1], n), reduce_trig(v[2], n)}; }
-Vec3 add(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-Vec3 scale(const ex& k, const Vec3& a) { return {k * a[0], k * a[1], k * a[2]}; }
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-ex dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec3 mul(const Mat3& m, const Vec3& v) {
-  return {dot(m[0], v), dot(m[1], v), dot(m[2], v)};
-}
-Vec3 mul_t(const Mat3& m, const Vec3& v) {  // m' v
-  Vec3 out;
-  for (int j = 0; j < 3; ++j) out[j] = m[0][j] * v[0] + m[1][j] * v[1] + m[2][j] * v[2];
-  return out;
-}
-Mat3 mul(const Mat3& a, const Mat3& b) {
-  Mat3 out;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) out[i][j] = xp(a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j]);
-  return out;
-}
 
 // Joint i's kinematics in frame i (1-based i): R = ^(i-1)R_i, p* = o_i -
 // o_(i-1) and the joint axis z_(i-1), both in frame i.
@@ -69,15 +49,9 @@ ex joint_terms(const SymLink& l, int i) {
   return (l.friction + l.damper) * js.qd + l.spring * (js.q - l.rest);
 }
 
-// d/dq_i of an expression in c_i, s_i (and q_i itself, for a prismatic joint).
-ex diff_q(const ex& e, int i) {
-  const JointSymbols& js = joint(i);
-  return xp(-js.s * e.diff(js.c) + js.c * e.diff(js.s) + e.diff(js.q));
-}
-
-// Newton-Euler over sparse_poly.hpp's polynomials: the same recursion as
-// GiNaC would do it, without GiNaC's expand() of every product (six links:
-// 0.8 s of a 1.15 s generation before).
+// The recursions over sparse_poly.hpp's polynomials rather than GiNaC
+// expressions: GiNaC's expand() of every product took 0.6 to 0.8 s of
+// Newton-Euler's six links, the polynomials take 35 ms.
 using PVec = std::array<Poly, 3>;
 using PMat = std::array<PVec, 3>;
 
@@ -108,11 +82,9 @@ struct Ring {
   std::size_t index(const ex& atom) const { return static_cast<std::size_t>(atoms.index(atom)); }
 };
 
-Dynamics newton_euler(const SymChain& ch) {
+Ring ring_of(const SymChain& ch, const std::vector<JointKinematics>& k) {
   const int n = ch.joints();
   const auto nn = static_cast<std::size_t>(n);
-  std::vector<JointKinematics> k;
-  for (int i = 0; i < n; ++i) k.push_back(kinematics(ch.links[static_cast<std::size_t>(i)], i + 1));
   Ring r;
   for (int i = 1; i <= n; ++i) {
     const JointSymbols& js = joint(i);
@@ -136,12 +108,42 @@ Dynamics newton_euler(const SymChain& ch) {
   r.w = r.atoms.size();
   for (int i = 1; i <= n; ++i) r.cs.emplace_back(r.index(joint(i).c), r.index(joint(i).s));
 
-  struct PJoint {
-    PMat rot;
-    PVec p_star, axis;
-  };
+  return r;
+}
+
+struct PJoint {
+  PMat rot;
+  PVec p_star, axis;
+};
+
+std::vector<PJoint> of(const Ring& r, const std::vector<JointKinematics>& k) {
   std::vector<PJoint> pk;
   for (const JointKinematics& j : k) pk.push_back({r.of(j.rot), r.of(j.p_star), r.of(j.axis)});
+  return pk;
+}
+
+PMat pmul(const PMat& a, const PMat& b) {
+  PMat out;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) out[i][j] = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j];
+  return out;
+}
+
+// d/dq_i of a polynomial in c_i, s_i (and q_i itself, for a prismatic joint).
+Poly diff_q(const Poly& e, const Ring& r, int i) {
+  const JointSymbols& js = joint(i);
+  const Poly c = r.of(js.c), s = r.of(js.s);
+  return c * e.derivative(r.index(js.s)) - s * e.derivative(r.index(js.c)) + e.derivative(r.index(js.q));
+}
+
+Dynamics newton_euler(const SymChain& ch) {
+  const int n = ch.joints();
+  const auto nn = static_cast<std::size_t>(n);
+  std::vector<JointKinematics> k;
+  for (int i = 0; i < n; ++i) k.push_back(kinematics(ch.links[static_cast<std::size_t>(i)], i + 1));
+  const Ring r = ring_of(ch, k);
+
+  const std::vector<PJoint> pk = of(r, k);
   const Poly zero(r.w);
   const PVec z{zero, zero, Poly::constant(r.w, 1)};
   std::vector<PVec> F(nn), N(nn), vd_all(nn), w_all(nn), wd_all(nn);
@@ -224,59 +226,74 @@ Dynamics newton_euler(const SymChain& ch) {
 
 Dynamics lagrange_euler(const SymChain& ch) {
   const int n = ch.joints();
-  ex kinetic = 0, potential = 0;
-  Vec3 w{0, 0, 0}, v{0, 0, 0}, o{0, 0, 0};
-  Mat3 r0{Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}};
-  for (int i = 0; i < n; ++i) {
-    const SymLink& l = ch.links[static_cast<std::size_t>(i)];
-    const JointKinematics j = kinematics(l, i + 1);
-    const JointSymbols& js = joint(i + 1);
-    const Vec3 z{0, 0, 1};
+  const auto nn = static_cast<std::size_t>(n);
+  std::vector<JointKinematics> k;
+  for (int i = 0; i < n; ++i) k.push_back(kinematics(ch.links[static_cast<std::size_t>(i)], i + 1));
+  const Ring r = ring_of(ch, k);
+  const std::vector<PJoint> pk = of(r, k);
+  const Poly zero(r.w), one = Poly::constant(r.w, 1), half = Poly::constant(r.w, cln::cl_RA(1) / 2);
+  const PVec z{zero, zero, one};
+  const PVec gravity = r.of(ch.gravity);
+  Poly kinetic = zero, potential = zero;
+  PVec w{zero, zero, zero}, v{zero, zero, zero}, o{zero, zero, zero};
+  PMat r0{PVec{one, zero, zero}, PVec{zero, one, zero}, PVec{zero, zero, one}};
+  for (std::size_t i = 0; i < nn; ++i) {
+    const SymLink& l = ch.links[i];
+    const PJoint& j = pk[i];
+    const JointSymbols& js = joint(static_cast<int>(i) + 1);
+    const Poly qd = r.of(js.qd);
     if (!l.prismatic) {
-      w = xp(mul_t(j.rot, add(w, scale(js.qd, z))));
-      v = xp(add(cross(w, j.p_star), mul_t(j.rot, v)));
+      w = pmul_t(j.rot, padd(w, pscale(qd, z)));
+      v = padd(pcross(w, j.p_star), pmul_t(j.rot, v));
     } else {
-      w = xp(mul_t(j.rot, w));
-      v = xp(add(mul_t(j.rot, add(v, scale(js.qd, z))), cross(w, j.p_star)));
+      w = pmul_t(j.rot, w);
+      v = padd(pmul_t(j.rot, padd(v, pscale(qd, z))), pcross(w, j.p_star));
     }
-    w = reduce(w, n);
-    v = reduce(v, n);
-    r0 = mul(r0, j.rot);
-    o = xp(add(o, mul(r0, j.p_star)));
-    const Vec3 vc = xp(add(v, cross(w, l.com)));
-    kinetic += xp(l.mass * dot(vc, vc) / 2 + dot(w, mul(l.inertia, w)) / 2);  // 2-16
-    potential += xp(-l.mass * dot(ch.gravity, add(o, mul(r0, l.com))));      // 2-17
-    potential += xp(l.spring * GiNaC::pow(js.q - l.rest, 2) / 2);
-    if (i == n - 1 && !ch.end_mass.is_zero()) {
-      const Vec3 ve = xp(add(v, cross(w, ch.end_point)));
-      kinetic += xp(ch.end_mass * dot(ve, ve) / 2);
-      potential += xp(-ch.end_mass * dot(ch.gravity, add(o, mul(r0, ch.end_point))));
+    w = r.reduce(w);
+    v = r.reduce(v);
+    r0 = pmul(r0, j.rot);
+    for (PVec& row : r0) row = r.reduce(row);
+    o = r.reduce(padd(o, pmul(r0, j.p_star)));
+    const PVec com = r.of(l.com);
+    const PVec vc = padd(v, pcross(w, com));
+    const Poly mass = r.of(l.mass);
+    kinetic = kinetic + half * (mass * pdot(vc, vc) + pdot(w, pmul(r.of(l.inertia), w)));  // 2-16
+    potential = potential - mass * pdot(gravity, padd(o, pmul(r0, com)));               // 2-17
+    potential = potential + r.of(l.spring * GiNaC::pow(js.q - l.rest, 2) / 2);
+    if (i == nn - 1 && !ch.end_mass.is_zero()) {
+      const PVec pe = r.of(ch.end_point);
+      const PVec ve = padd(v, pcross(w, pe));
+      const Poly me = r.of(ch.end_mass);
+      kinetic = kinetic + half * me * pdot(ve, ve);
+      potential = potential - me * pdot(gravity, padd(o, pmul(r0, pe)));
     }
+    kinetic = r.reduce(kinetic);
+    potential = r.reduce(potential);
   }
-  kinetic = reduce_trig(kinetic, n);
-  potential = reduce_trig(potential, n);
   Dynamics out;
   out.n = n;
-  const auto nn = static_cast<std::size_t>(n);
   out.m.resize(nn * nn);
   out.h.resize(nn * nn);
   out.c.resize(nn);
   out.q.resize(nn);
-  for (int i = 0; i < n; ++i) {
-    const ex dk = kinetic.diff(joint(i + 1).qd);
-    ex qi = 0;
-    for (int j = 0; j < n; ++j) {
-      const auto ij = static_cast<std::size_t>(i * n + j);
-      out.m[ij] = reduce_trig(dk.diff(joint(j + 1).qd), n);  // 2-19
-      out.h[ij] = reduce_trig(diff_q(dk, j + 1), n);        // 2-20
-      qi += out.h[ij] * joint(j + 1).qd;
+  for (std::size_t i = 0; i < nn; ++i) {
+    const int ji = static_cast<int>(i) + 1;
+    const Poly dk = kinetic.derivative(r.index(joint(ji).qd));
+    Poly qi = zero;
+    for (std::size_t jj = 0; jj < nn; ++jj) {
+      const int jn = static_cast<int>(jj) + 1;
+      const Poly m = r.reduce(dk.derivative(r.index(joint(jn).qd)));  // 2-19
+      const Poly h = r.reduce(diff_q(dk, r, jn));                     // 2-20
+      out.m[i * nn + jj] = to_ex(m, r.atoms);
+      out.h[i * nn + jj] = to_ex(h, r.atoms);
+      qi = qi + h * r.of(joint(jn).qd);
     }
-    const SymLink& l = ch.links[static_cast<std::size_t>(i)];
-    const ex spring_free = potential;  // the spring's part comes with joint_terms below
-    ex c = -diff_q(kinetic, i + 1) + diff_q(spring_free, i + 1);                    // 2-21
-    c += (l.friction + l.damper) * joint(i + 1).qd;  // the spring is in P already
-    out.c[static_cast<std::size_t>(i)] = reduce_trig(c, n);
-    out.q[static_cast<std::size_t>(i)] = reduce_trig(qi + c, n);
+    const SymLink& l = ch.links[i];
+    // 2-21; the spring is in P already, so only friction and damper here.
+    const Poly c = r.reduce(diff_q(potential, r, ji) - diff_q(kinetic, r, ji) +
+                            r.of((l.friction + l.damper) * joint(ji).qd));
+    out.c[i] = to_ex(c, r.atoms);
+    out.q[i] = to_ex(r.reduce(qi + c), r.atoms);
   }
   return out;
 }

@@ -171,6 +171,20 @@ Poly Poly::coefficient(std::size_t atom, int k) const {
   return out;
 }
 
+Poly Poly::derivative(std::size_t atom) const {
+  // The rows kept all hold the atom: lowering its exponent by one keeps
+  // their order.
+  Poly out(w_);
+  for (std::size_t t = 0; t < size(); ++t) {
+    const int k = row(t)[atom];
+    if (k == 0) continue;
+    out.e_.insert(out.e_.end(), row(t), row(t) + w_);
+    out.e_[out.e_.size() - w_ + atom] = static_cast<std::uint8_t>(k - 1);
+    out.c_.push_back(c_[t] * k);
+  }
+  return out;
+}
+
 Poly Poly::from_terms(std::size_t width, std::vector<std::uint8_t> rows, std::vector<cln::cl_RA> coeffs) {
   std::vector<std::size_t> order(coeffs.size());
   std::iota(order.begin(), order.end(), std::size_t{0});

@@ -59,6 +59,8 @@ class Poly {
   // The coefficient of atom^k (k >= 1): the terms of degree exactly k in
   // it, with the atom removed; k = 0 gives the terms free of it.
   Poly coefficient(std::size_t atom, int k) const;
+  // d/d atom.
+  Poly derivative(std::size_t atom) const;
   // s^2 -> 1 - c^2 for each (c, s) pair until no s is squared: the
   // canonical form of reduce_trig in derive.hpp.
   Poly reduce_sine_squares(const std::vector<std::pair<std::size_t, std::size_t>>& cs) const;
