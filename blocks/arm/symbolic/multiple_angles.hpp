@@ -7,7 +7,8 @@
 // entry in GiNaC (laurent() in trig_form.hpp), which took three quarters of
 // the multiple-angle form's time for six links; only the half of the
 // series with k's first nonzero entry positive is formed, the other half
-// being its conjugate.
+// being its conjugate. The terms are collected as sparse_poly.hpp rows
+// (grouped by k, combined by sorting), not as GiNaC products and sums.
 #pragma once
 
 #include <ginac/ginac.h>

@@ -6,7 +6,8 @@
 // a polynomial is its terms sorted by exponent row, so that a product with
 // a short factor (a rotation entry, an offset, a mass) is a merge of shifted
 // copies and a sum is a merge, with no hashing and no rebuilding.
-// Six links with every entry a name: the derivation 0.8 s in GiNaC.
+// Six links with every entry a name: Newton-Euler's derivation 965 ms in
+// GiNaC, 49 ms over these (docs/reproduction.md, chapter 2).
 #pragma once
 
 #include <cln/rational.h>
