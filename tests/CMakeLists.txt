@@ -105,10 +105,11 @@ if(CLYDE_BENCH)
   # message without it): times, ratios, and SymPy's M and Q against
   # dyngen's at a random state. 120 s a size for SymPy; fails when dyngen is
   # less than 10 times faster than SymPy's raw (unexpanded) derivation, or
-  # when the numbers disagree.
+  # when the numbers disagree. The expanded times (reported, not checked)
+  # only up to 5 links: SymPy's expansion of six takes it over half a minute.
   add_test(NAME bench.dyngen_sympy
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sympy/dyngen_against_sympy.py
-                   $<TARGET_FILE:clyde> $<TARGET_FILE:dyngen_bench> 120 10 6)
+                   $<TARGET_FILE:clyde> $<TARGET_FILE:dyngen_bench> 120 10 6 5)
   set_tests_properties(bench.dyngen_sympy PROPERTIES LABELS bench SKIP_RETURN_CODE 77 TIMEOUT 1500)
   # dyngen's generated C++ against the arm block's CRBA + RNEA and ABA.
   add_executable(dyngen_cpp_bench bench/dyngen_cpp_bench.cpp blocks/support/random_chain.cpp)

@@ -24,7 +24,13 @@ Then, for every size SymPy derived, its M and Q against dyngen's text
 parameters, evaluated to 30 digits: an independent cross-check of the
 derivation (relative to the largest entry, 1e-9).
 
-    dyngen_against_sympy.py CLYDE DYNGEN_BENCH [SECONDS_PER_SIZE [MIN_RATIO]]
+    dyngen_against_sympy.py CLYDE DYNGEN_BENCH [SECONDS_PER_SIZE [MIN_RATIO
+                            [LARGEST [LARGEST_EXPANDED]]]]
+
+LARGEST is the largest chain (6 by default); LARGEST_EXPANDED the largest
+that is also expanded (LARGEST by default): the expanded time is reported,
+never checked, and expanding six links costs SymPy more than half a minute,
+so the test leaves it to a run by hand.
 
 Exits 1 on a failure, 77 (CTest's SKIP_RETURN_CODE) when SymPy cannot be
 imported."""
@@ -96,7 +102,7 @@ def derive(n):
     return q, u, kane.mass_matrix, -kane.forcing
 
 
-def timed_derivation(n, queue):
+def timed_derivation(n, expand, queue):
     start = time.process_time()
     q, u, M, Q = derive(n)
     seconds = time.process_time() - start
@@ -106,6 +112,8 @@ def timed_derivation(n, queue):
     names.update({ui: sympy.Symbol(f"qd{i + 1}") for i, ui in enumerate(u)})
     entries = list(M.subs(names)) + list(Q.subs(names))
     queue.put((seconds, [str(e) for e in entries]))
+    if not expand:
+        return
     # Then expanded, the form of dyngen's derivation before its
     # multiple-angle form: the time it adds and the operation count.
     start = time.process_time()
@@ -114,17 +122,19 @@ def timed_derivation(n, queue):
     queue.put((seconds + added, sum(sympy.count_ops(e) for e in expanded)))
 
 
-def sympy_run(n, limit):
+def sympy_run(n, limit, expand):
     """((seconds, entries) of the derivation, (seconds, ops) expanded), each
-    None when it did not finish within `limit` seconds of the start."""
+    None when it did not finish within `limit` seconds of the start (the
+    second also when not `expand`)."""
     queue = multiprocessing.Queue()
-    p = multiprocessing.Process(target=timed_derivation, args=(n, queue))
+    wanted = 2 if expand else 1
+    p = multiprocessing.Process(target=timed_derivation, args=(n, expand, queue))
     p.start()
     deadline = time.monotonic() + limit
     results = []
     # Read while waiting (a child's large result blocks it until read); stop
     # at the deadline, with both results, or when the child died.
-    while len(results) < 2 and time.monotonic() < deadline:
+    while len(results) < wanted and time.monotonic() < deadline:
         try:
             results.append(queue.get(timeout=1))
         except Exception:
@@ -199,6 +209,7 @@ def main():
     min_ratio = float(sys.argv[4]) if len(sys.argv) > 4 else 10.0
     # The largest chain (6 by default).
     largest = int(sys.argv[5]) if len(sys.argv) > 5 else SIZES[-1]
+    largest_expanded = int(sys.argv[6]) if len(sys.argv) > 6 else largest
     mine = dyngen_times(bench)
     rng = random.Random(12)
     failures = []
@@ -210,7 +221,7 @@ def main():
           f"{'ratio':>7} {'dyngen ops':>11} {'SymPy ops':>10} {'M, Q agree':>11}")
     with tempfile.TemporaryDirectory() as directory:
         for n in range(SIZES[0], largest + 1):
-            raw, expanded = sympy_run(n, limit)
+            raw, expanded = sympy_run(n, limit, n <= largest_expanded)
             d, ops = mine[n]
             over = f"> {limit * 1e3:.0f}"
             cells = [f"{n:>5}", f"{d * 1e3:>10.1f}"]
@@ -218,7 +229,9 @@ def main():
                 cells += [f"{over:>13}", f"{'> ' + format(limit / d, '.0f'):>7}"]
             else:
                 cells += [f"{raw[0] * 1e3:>13.1f}", f"{raw[0] / d:>7.1f}"]
-            if expanded is None:
+            if n > largest_expanded:
+                cells += [f"{'not run':>12}", f"{'-':>7}", f"{ops:>11}", f"{'-':>10}"]
+            elif expanded is None:
                 cells += [f"{over:>12}", f"{'> ' + format(limit / d, '.0f'):>7}", f"{ops:>11}", f"{'-':>10}"]
             else:
                 cells += [f"{expanded[0] * 1e3:>12.1f}", f"{expanded[0] / d:>7.1f}", f"{ops:>11}",
