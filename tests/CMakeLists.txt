@@ -127,9 +127,10 @@ if(CLYDE_BENCH)
   set_tests_properties(bench.beam PROPERTIES LABELS bench)
   # The arm's right-hand side against the parsed closed form (n = 3) and
   # with mq against without (n = 128): times here, instructions per call
-  # (callgrind) in bench.rhs_instructions, which fails above 2.0 (the listings
-  # got 1.47 times faster with the tape's threaded dispatch; the block did
-  # not change) and 1.05.
+  # (callgrind) in bench.rhs_instructions, which fails above 2.3 (the listings
+  # got 1.47 times faster with the tape's threaded dispatch, and again with
+  # direct threading and more fused pairs, to 1511 instructions against the
+  # block's 3215, 2.13; the block did not change) and 1.05.
   add_executable(arm_rhs_bench bench/arm_rhs_bench.cpp blocks/support/random_chain.cpp)
   target_link_libraries(arm_rhs_bench PRIVATE clyde_session clyde_blocks clyde_test_tree
                         benchmark::benchmark)
@@ -138,7 +139,7 @@ if(CLYDE_BENCH)
   set_tests_properties(bench.arm_rhs PROPERTIES LABELS bench)
   add_test(NAME bench.rhs_instructions
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/bench/rhs_instructions.sh
-                   $<TARGET_FILE:arm_rhs_bench> 2.0 1.05)
+                   $<TARGET_FILE:arm_rhs_bench> 2.3 1.05)
   set_tests_properties(bench.rhs_instructions PROPERTIES LABELS bench SKIP_RETURN_CODE 77)
   # ident's least squares on 2048 and 8192 samples against the QR alone.
   add_executable(ident_bench bench/ident_bench.cpp)
@@ -163,11 +164,11 @@ if(CLYDE_BENCH)
                    $<TARGET_FILE:three_link_bench> $<TARGET_FILE:beam_bench> 1.25 1.1 0.5)
   set_tests_properties(bench.jacobian_instructions PROPERTIES LABELS bench SKIP_RETURN_CODE 77)
   # The parsed three-link arm against the hand-coded one, per right-hand side
-  # and per whole BDF run, in instructions (callgrind); fails above 1.1 (whole
-  # runs; issue 10 asks for 1).
+  # and per whole BDF run, in instructions (callgrind); fails above 1.0
+  # (whole runs: issue 10's target).
   add_test(NAME bench.three_link_instructions
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/bench/three_link_instructions.sh
-                   $<TARGET_FILE:three_link_bench> 1.1)
+                   $<TARGET_FILE:three_link_bench> 1.0)
   set_tests_properties(bench.three_link_instructions PROPERTIES LABELS bench SKIP_RETURN_CODE 77)
   # dyngen's ThreeLinkGen against the listings on Fig. 3.5, in instructions
   # (callgrind): per right-hand side, per BDF run and per run at the

@@ -289,6 +289,11 @@ constexpr Fusion kFusions[] = {
     {Op::Add, Op::Add, false, Op::AddAdd},  // (x+y)+z
     {Op::Add, Op::Add, true, Op::AddAdd},   // z+(x+y)
     {Op::Add, Op::Div, false, Op::AddDiv},  // (x+y)/z
+    {Op::Sub, Op::Mul, false, Op::SubMulBy},  // (x-y)*z
+    {Op::Sub, Op::Mul, true, Op::SubMulBy},   // z*(x-y)
+    // A producer of one operand: fused(x, z). Negation is exact.
+    {Op::Neg, Op::Div, false, Op::NegDiv},  // (-x)/z
+    {Op::Mul, Op::NegDiv, false, Op::MulNegDiv},  // (-(x*y))/z
 };
 
 }  // namespace
@@ -316,14 +321,21 @@ void fuse_pairs(std::vector<Instr>& code, const std::vector<char>& temporary,
       if (s >= temporary.size() || !temporary[s] || uses[s] != 1 || defined_at[s] < 0) return -1;
       return defined_at[s];
     };
-    if (op_operands(in.op) == 2) {
+    // Again while the fused instruction has two operands: it may take its
+    // own producer (a*b, -, / becomes mulnegdiv).
+    for (bool fused = true; fused && op_operands(in.op) == 2;) {
+      fused = false;
       for (const Fusion& f : kFusions) {
         if (f.consumer != in.op) continue;
         const int p = single_use(f.second ? in.b : in.a);
         if (p < 0 || code[p].op != f.producer) continue;
         const uint32_t other = f.second ? in.a : in.b;
-        in = Instr{f.fused, in.dst, code[p].a, code[p].b, other};
+        if (op_operands(f.producer) == 1)
+          in = Instr{f.fused, in.dst, code[p].a, other, 0};
+        else
+          in = Instr{f.fused, in.dst, code[p].a, code[p].b, other};
         removed[p] = 1;
+        fused = true;
         break;
       }
     }

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <type_traits>
 
 namespace clyde::interp {
 namespace {
@@ -20,23 +21,40 @@ static_assert(op_info(Op::SinCos).kind == OpKind::Special &&
 #define CLYDE_TAPE_LABEL(Name, ...) &&op_##Name,
 // Sealed (Tape::seal), the end mark stops the run; otherwise a count down
 // (one instruction fewer than comparing with the end).
+// Threaded (Tape::Threaded), the instruction holds its label.
 #define CLYDE_TAPE_NEXT                                   \
   if constexpr (!Sealed)                                  \
     if (--left == 0) return;                              \
   ++in;                                                   \
-  goto* labels[static_cast<size_t>(in->op)];
+  CLYDE_TAPE_DISPATCH
+#define CLYDE_TAPE_DISPATCH                                \
+  if constexpr (kThreaded)                                 \
+    goto* in->code;                                        \
+  else                                                     \
+    goto* labels[static_cast<size_t>(in->op)];
 
-template <bool Update, bool Sealed>
-inline void execute(const Tape& tape, double* s, const double* modes_in, double* modes_out,
-                    const double* forced) {
+// I: Instr, or Tape::Threaded (sealed, modes locked: run()). With `table`
+// set, only gives this evaluator's labels (indexed by Op) for Tape::seal().
+// No cross-jumping: GCC would otherwise share the store-and-dispatch tail of
+// the operations, one jump more each.
+template <bool Update, bool Sealed, typename I = Instr>
+[[gnu::optimize("no-crossjumping")]] inline void execute(const Tape& tape, const I* in, double* s,
+                                                          const double* modes_in,
+                                                          double* modes_out, const double* forced,
+                                                          const void* const** table = nullptr) {
   CLYDE_OPS_USING;
+  constexpr bool kThreaded = std::is_same_v<I, Tape::Threaded>;
+  static_assert(!kThreaded || (Sealed && !Update));
   static const void* const labels[] = {
       CLYDE_OPS(CLYDE_TAPE_LABEL, CLYDE_TAPE_LABEL, CLYDE_TAPE_LABEL) && op_Count};
   static_assert(sizeof(labels) / sizeof(labels[0]) == op_count + 1);
-  const Instr* in = Sealed ? tape.sealed() : tape.code.data();
+  if (table) {
+    *table = labels;
+    return;
+  }
   [[maybe_unused]] size_t left = tape.code.size();
   if (!Sealed && left == 0) return;
-  goto* labels[static_cast<size_t>(in->op)];
+  CLYDE_TAPE_DISPATCH
   // References, so that an operand an operation does not read is not loaded.
 #define CLYDE_TAPE_PLAIN(Name, name, operands, value) \
   op_##Name : {                                       \
@@ -82,26 +100,35 @@ op_Count:  // the end mark of a sealed tape; elsewhere nothing
 
 #undef CLYDE_TAPE_LABEL
 #undef CLYDE_TAPE_NEXT
+#undef CLYDE_TAPE_DISPATCH
 
 }  // namespace
 
 void Tape::seal() {
   sealed_.assign(code.begin(), code.end());
   sealed_.push_back({Op::Count, 0, 0, 0, 0});
+  const void* const* labels = nullptr;
+  execute<false, true, Threaded>(*this, nullptr, nullptr, nullptr, nullptr, nullptr, &labels);
+  threaded_.clear();
+  threaded_.reserve(sealed_.size());
+  for (const Instr& in : sealed_)
+    threaded_.push_back({labels[static_cast<size_t>(in.op)], in.dst, in.a, in.b, in.c});
+  threaded_bytes_ = reinterpret_cast<const char*>(code.data() + code.size()) -
+                    reinterpret_cast<const char*>(code.data());
 }
 
 void run(const Tape& tape, double* slots, const double* modes) {
-  if (tape.sealed())
-    execute<false, true>(tape, slots, modes, nullptr, nullptr);
+  if (const Tape::Threaded* in = tape.threaded())
+    execute<false, true>(tape, in, slots, modes, nullptr, nullptr);
   else
-    execute<false, false>(tape, slots, modes, nullptr, nullptr);
+    execute<false, false>(tape, tape.code.data(), slots, modes, nullptr, nullptr);
 }
 
 void run_updating(const Tape& tape, double* slots, double* modes, const double* forced) {
-  if (tape.sealed())
-    execute<true, true>(tape, slots, modes, modes, forced);
+  if (const Instr* in = tape.sealed())
+    execute<true, true>(tape, in, slots, modes, modes, forced);
   else
-    execute<true, false>(tape, slots, modes, modes, forced);
+    execute<true, false>(tape, tape.code.data(), slots, modes, modes, forced);
 }
 
 void mode_roots(const std::vector<Mode>& modes, const double* s, const double* mv, double* g) {

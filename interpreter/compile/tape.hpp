@@ -3,6 +3,7 @@
 // model while integrating never walks a syntax tree.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -59,8 +60,26 @@ struct Tape {
     return sealed_.size() == code.size() + 1 ? sealed_.data() : nullptr;
   }
 
+  // An instruction of the sealed copy that run() executes: with the address
+  // of its operation's code in the evaluator (tape.cpp) in place of the
+  // operation, so that dispatching is one indirect jump through the
+  // instruction, not a load of the operation and of its table entry.
+  struct Threaded {
+    const void* code;
+    uint32_t dst, a, b, c;
+  };
+  const Threaded* threaded() const {
+    // The code's length in bytes, which needs no division by an
+    // instruction's size (run() asks at every evaluation).
+    const auto bytes = reinterpret_cast<const char*>(code.data() + code.size()) -
+                       reinterpret_cast<const char*>(code.data());
+    return !threaded_.empty() && bytes == threaded_bytes_ ? threaded_.data() : nullptr;
+  }
+
  private:
   std::vector<Instr> sealed_;
+  std::vector<Threaded> threaded_;
+  std::ptrdiff_t threaded_bytes_ = 0;  // of the code threaded_ copies
 };
 
 // Evaluates with every mode locked at its current value.

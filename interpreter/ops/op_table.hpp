@@ -76,6 +76,9 @@
   PLAIN(MulDiv, "muldiv", 3, a * b / c)                                     \
   PLAIN(AddAdd, "addadd", 3, a + b + c)                                     \
   PLAIN(AddDiv, "adddiv", 3, (a + b) / c)                                   \
+  PLAIN(SubMulBy, "submulby", 3, (a - b) * c)                               \
+  PLAIN(NegDiv, "negdiv", 2, -a / b)                                        \
+  PLAIN(MulNegDiv, "mulnegdiv", 3, -(a * b) / c)                            \
   /* locked: the mode index is in the instruction's c */                    \
   LOCKED(LtM, "lt.m", 2, Lt, 1, truth(a < b), m)                            \
   LOCKED(LeM, "le.m", 2, Le, 1, truth(a <= b), m)                           \

@@ -22,28 +22,32 @@ namespace clyde::interp {
 class ModelOde final : public OdeProblem {
  public:
   ModelOde(const Model& m, RunState& st, const std::atomic<bool>* interrupt = nullptr)
-      : m_(m), st_(st), interrupt_(interrupt), engine_(m, true) {}
+      : m_(m), st_(st), interrupt_(interrupt), engine_(m, true),
+        time_slot_(m.time_slot()), states_(m.state_slots().data()),
+        derivatives_(m.derivative_slots().data()), n_states_(m.state_slots().size()),
+        n_derivatives_(m.derivative_slots().size()) {}
 
   // Puts time and continuous states into the slots.
   void load(double t, const double* y) {
     double* s = st_.slots.data();
-    s[m_.time_slot()] = t;
-    const auto& states = m_.state_slots();
-    for (size_t i = 0; i < states.size(); ++i) s[states[i]] = y[i];
+    s[time_slot_] = t;
+    for (size_t i = 0; i < n_states_; ++i) s[states_[i]] = y[i];
   }
 
   int rhs(double t, const double* y, double* ydot) override {
     ++calls;
     if (interrupt_ && interrupt_->load(std::memory_order_relaxed)) return -1;
     load(t, y);
+    const double* s = st_.slots.data();
     run(m_.rhs(), st_.slots.data(), st_.modes.data());
-    const auto& ders = m_.derivative_slots();
-    bool finite = true;
-    for (size_t i = 0; i < ders.size(); ++i) {
-      ydot[i] = st_.slots[ders[i]];
-      finite = finite && std::isfinite(ydot[i]);
+    // 0 * v is 0 for a finite v and NaN for an infinite or NaN one: one
+    // multiply and add a derivative rather than a test and branch.
+    double finite = 0;
+    for (size_t i = 0; i < n_derivatives_; ++i) {
+      ydot[i] = s[derivatives_[i]];
+      finite += 0.0 * ydot[i];
     }
-    if (finite) return 0;
+    if (finite == 0) return 0;
     bad_time = t;
     bad_call = calls;
     bad_slots = st_.slots;
@@ -83,6 +87,11 @@ class ModelOde final : public OdeProblem {
   RunState& st_;
   const std::atomic<bool>* interrupt_;
   TapeJacobian engine_;
+  // The model's slot lists, read at every evaluation (the model does not
+  // change while this exists).
+  uint32_t time_slot_;
+  const uint32_t *states_, *derivatives_;
+  size_t n_states_, n_derivatives_;
   Band band_;
   bool band_known_ = false;
   // Seeds of the last layout asked for: one state per direction (dense),

@@ -60,6 +60,55 @@ bool SecondOrderLu::pattern_holds(const Eigen::Ref<const Eigen::MatrixXd>& j) co
   return true;
 }
 
+namespace {
+
+// Up to kWrittenOut kept states, written out over the factors' storage
+// rather than through Eigen's product and triangular solves, whose dispatch
+// and blocking cost several times the arithmetic at these sizes (a Newton
+// iteration solves once; the arm's 3 x 3 took about 800 instructions a
+// solve that way, 130 so). The operations are Eigen's, in its order there
+// (the product summed a row at a time, then subtracted; the substitutions a
+// column at a time, as in one of Eigen's panels of 8), so the rounding is
+// the same. Larger (the 64-part beam's), Eigen's vectorised kernels win.
+// W, K: the sizes when known at compile time (the loops unrolled: the
+// common small mechanism), else 0.
+constexpr size_t kWrittenOut = 8;
+// Not vectorised: at a few states the vector loops' alias checks and
+// remainders cost more than the scalar arithmetic.
+template <size_t W, size_t K, typename Plan>
+[[gnu::optimize("no-tree-vectorize")]] void schur_solve(const Plan& p, const double* b,
+                                                        double* x) {
+  const size_t w = W ? W : p.w, k = K ? K : p.k;
+  double* r = p.r;
+  double* bp = p.bp;
+  double* y = p.y;
+  for (size_t e = 0; e < k; ++e) bp[e] = b[p.rows[e]];
+  // r = b_W - M_WP b_P
+  for (size_t i = 0; i < w; ++i) {
+    double sum = 0;
+    for (size_t e = 0; e < k; ++e) sum += p.mwp[e * w + i] * bp[e];
+    r[i] = b[p.kept[i]] - sum;
+  }
+  // S x_W = r by P S = L U: y = P r, then L and U by substitution.
+  for (size_t i = 0; i < w; ++i) y[p.perm[i]] = r[i];
+  for (size_t j = 0; j < w; ++j) {
+    const double yj = y[j];
+    const double* col = p.lu + j * w;
+    for (size_t i = j + 1; i < w; ++i) y[i] -= yj * col[i];
+  }
+  for (size_t j = w; j-- > 0;) {
+    const double* col = p.lu + j * w;
+    y[j] /= col[j];
+    const double yj = y[j];
+    for (size_t i = 0; i < j; ++i) y[i] -= yj * col[i];
+  }
+  for (size_t i = 0; i < w; ++i) x[p.kept[i]] = y[i];
+  // x_p = b_p - M_pv x_v
+  for (size_t e = 0; e < k; ++e) x[p.rows[e]] = bp[e] - p.coupling[e] * x[p.partners[e]];
+}
+
+}  // namespace
+
 SecondOrderLu::Status SecondOrderLu::factor(const Eigen::Ref<const Eigen::MatrixXd>& jacobian,
                                             double gamma, long& singular_column) {
   const Eigen::Ref<const Eigen::MatrixXd>& J = jacobian;
@@ -105,6 +154,30 @@ SecondOrderLu::Status SecondOrderLu::factor(const Eigen::Ref<const Eigen::Matrix
     schur_.col(kept_index_[static_cast<size_t>(v)]) -= eliminated_columns_.col(e) * coupling_(e);
   }
   schur_lu_.compute(schur_);
+  plan_ = {kept_.size(),
+           rows_.rows.size(),
+           kept_.data(),
+           rows_.rows.data(),
+           rows_.partners.data(),
+           schur_lu_.permutationP().indices().data(),
+           eliminated_columns_.data(),
+           schur_lu_.matrixLU().data(),
+           coupling_.data(),
+           r_.data(),
+           b_eliminated_.data(),
+           x_kept_.data()};
+  plan_.written_out = nullptr;
+  if (plan_.w <= kWrittenOut) {
+    plan_.written_out = schur_solve<0, 0, Plan>;
+    // Positions and velocities of 1 to 4 joints (k = w) unrolled.
+    if (plan_.w == plan_.k) switch (plan_.w) {
+        case 1: plan_.written_out = schur_solve<1, 1, Plan>; break;
+        case 2: plan_.written_out = schur_solve<2, 2, Plan>; break;
+        case 3: plan_.written_out = schur_solve<3, 3, Plan>; break;
+        case 4: plan_.written_out = schur_solve<4, 4, Plan>; break;
+        default: break;
+      }
+  }
   const auto u = schur_lu_.matrixLU().diagonal();
   for (Eigen::Index j = 0; j < u.size(); ++j)
     if (u(j) == 0) {
@@ -114,12 +187,15 @@ SecondOrderLu::Status SecondOrderLu::factor(const Eigen::Ref<const Eigen::Matrix
   return Status::Ok;
 }
 
+
 void SecondOrderLu::solve(const double* b, double* x) const {
   if (!structured_now_) {
     const auto n = static_cast<Eigen::Index>(whole_lu_.rows());
     Eigen::Map<Eigen::VectorXd>(x, n) = whole_lu_.solve(Eigen::Map<const Eigen::VectorXd>(b, n));
     return;
   }
+  if (plan_.written_out) return plan_.written_out(plan_, b, x);
+  // Larger, Eigen's blocked and vectorised product and substitutions.
   const auto w = static_cast<Eigen::Index>(kept_.size());
   // r = b_W - M_WP b_P
   for (Eigen::Index r = 0; r < w; ++r) r_(r) = b[kept_[static_cast<size_t>(r)]];

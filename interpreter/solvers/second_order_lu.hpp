@@ -43,6 +43,10 @@ class SecondOrderLu {
  public:
   enum class Status { Ok, Singular };
 
+  SecondOrderLu() = default;
+  SecondOrderLu(const SecondOrderLu&) = delete;  // plan_ points into this
+  SecondOrderLu& operator=(const SecondOrderLu&) = delete;
+
   // `singular_column` (from 1, as SUNDIALS reports) is set when Singular.
   Status factor(const Eigen::Ref<const Eigen::MatrixXd>& jacobian, double gamma,
                 long& singular_column);
@@ -73,6 +77,18 @@ class SecondOrderLu {
   Eigen::MatrixXd whole_;                       // M, when the pattern fails
   Eigen::PartialPivLU<Eigen::MatrixXd> schur_lu_, whole_lu_;
   mutable Eigen::VectorXd r_, x_kept_, b_eliminated_;
+  // What a solve reads, gathered at each Schur factorisation (solve() runs
+  // once a Newton iteration, factor() seldom).
+  struct Plan {
+    size_t w = 0, k = 0;  // kept and eliminated states
+    const int *kept = nullptr, *rows = nullptr, *partners = nullptr, *perm = nullptr;
+    const double *mwp = nullptr, *lu = nullptr, *coupling = nullptr;  // M_WP, S's LU
+    double *r = nullptr, *bp = nullptr, *y = nullptr;                 // scratch
+    // The written-out solve for these sizes, chosen once a factorisation;
+    // nullptr: Eigen's (large sizes).
+    void (*written_out)(const Plan&, const double* b, double* x) = nullptr;
+  };
+  Plan plan_;
   long structured_ = 0, whole_count_ = 0;
   size_t described_kept_ = 0, described_rows_ = 0;  // of the last Schur complement
 };

@@ -33,7 +33,8 @@ run_hand=$(total bdf-hand 1)
 echo "instructions per right-hand side:  parsed $rhs  hand $rhs_hand"
 echo "instructions of one BDF run (10 s, 1e-10):  parsed $run  hand $run_hand"
 echo "rhs parsed / hand = $(echo "$rhs $rhs_hand" | awk '{ printf "%.3f", $1 / $2 }')"
-run_ratio=$(echo "$run $run_hand" | awk '{ printf "%.3f", $1 / $2 }')
+# Four digits: the two runs are within a few parts in 10^4.
+run_ratio=$(echo "$run $run_hand" | awk '{ printf "%.4f", $1 / $2 }')
 echo "run parsed / hand = $run_ratio"
 if [ -n "$max_run" ] && awk "BEGIN { exit !($run_ratio > $max_run) }"; then
   echo "run parsed / hand above $max_run"

@@ -158,6 +158,32 @@ END
   EXPECT_EQ(first_value("dz"), z * y / x);
 }
 
+TEST_F(Compile, NegationsAndDifferencesJoinTheirReaders) {
+  // -(x*y)/z (the cofactor quotients of MQValue) is one instruction, -x/y
+  // and z*(x - y) one each; negation is exact, so the fused results are the
+  // unfused ones bit for bit.
+  const interp::Model& m = load(R"(CONTINUOUS SYSTEM s
+STATE x y z
+DER dx dy dz
+dx = -(x*y)/z
+dy = -x/y
+dz = z*(x - y)
+x: 0.3
+y: -1.7
+z: 2.9
+END
+)");
+  EXPECT_EQ(count(m.rhs(), interp::Op::MulNegDiv), 1) << disassemble(m.rhs());
+  EXPECT_EQ(count(m.rhs(), interp::Op::NegDiv), 1) << disassemble(m.rhs());
+  EXPECT_EQ(count(m.rhs(), interp::Op::SubMulBy), 1) << disassemble(m.rhs());
+  EXPECT_EQ(m.rhs().size(), 3u) << disassemble(m.rhs());
+  ASSERT_TRUE(run("store dx dy dz\nsimu 0 0.1")) << err();
+  const double x = 0.3, y = -1.7, z = 2.9;
+  EXPECT_EQ(first_value("dx"), -(x * y) / z);
+  EXPECT_EQ(first_value("dy"), -x / y);
+  EXPECT_EQ(first_value("dz"), z * (x - y));
+}
+
 TEST_F(Compile, AValueComputedBeforeDeadWorkIsWrittenStraightToItsTarget) {
   // x*y + m12*(x - y) with m12 = 0 ends at the product, with x - y after
   // it: the product writes dx itself, and the difference, computed for dx

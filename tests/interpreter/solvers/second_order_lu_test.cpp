@@ -9,6 +9,7 @@
 #include <nvector/nvector_serial.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <algorithm>
 #include <random>
 
 #include "interpreter/solvers/eigen_dense_solver.hpp"
@@ -91,7 +92,7 @@ double against_whole_lu(const Eigen::MatrixXd& m, SecondOrderLu& lu, const Eigen
 TEST(SecondOrderLu, SolvesAsTheWholeLuOnRandomMatricesOfTheStructure) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1, 1);
-  const int cases[][2] = {{1, 0}, {3, 0}, {8, 1}, {20, 3}, {65, 0}};
+  const int cases[][2] = {{1, 0}, {2, 0}, {3, 0}, {4, 0}, {8, 1}, {20, 3}, {65, 0}};
   for (const auto& c : cases)
     for (double gamma : {1e-4, 1e-2, 0.3}) {
       const Eigen::MatrixXd J = jacobian(c[0], c[1], rng), m = newton(J, gamma);
@@ -105,6 +106,54 @@ TEST(SecondOrderLu, SolvesAsTheWholeLuOnRandomMatricesOfTheStructure) {
         EXPECT_LT(against_whole_lu(m, lu, b), 1e-12) << c[0] << " pairs, gamma " << gamma;
       }
     }
+}
+
+TEST(SecondOrderLu, SolvesBitForBitAsEigenSolvesTheSchurComplement) {
+  // solve() writes out Eigen's product and substitutions (the arm's 3 x 3
+  // cost about 800 instructions a solve through Eigen): the same operations
+  // in the same order, for the unrolled sizes (1 to 4 pairs) and the
+  // general loops (first-order states beside) up to Eigen's panel of 8.
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const int cases[][2] = {{1, 0}, {2, 0}, {3, 0}, {4, 0}, {3, 2}, {5, 3}};
+  for (const auto& c : cases) {
+    const double gamma = 0.05;
+    const Eigen::MatrixXd J = jacobian(c[0], c[1], rng);
+    SecondOrderLu lu;
+    long column = 0;
+    ASSERT_EQ(lu.factor(J, gamma, column), SecondOrderLu::Status::Ok);
+    const std::vector<int>&rows = lu.rows().rows, &partners = lu.rows().partners;
+    const auto n = J.rows(), k = static_cast<Eigen::Index>(rows.size()), w = n - k;
+    std::vector<int> kept, index(static_cast<size_t>(n), -1);
+    for (int i = 0; i < n; ++i)
+      if (std::find(rows.begin(), rows.end(), i) == rows.end()) {
+        index[static_cast<size_t>(i)] = static_cast<int>(kept.size());
+        kept.push_back(i);
+      }
+    // The pieces as factor() forms them, solved by Eigen.
+    Eigen::MatrixXd S(w, w), E(w, k);
+    Eigen::VectorXd coupling(k);
+    for (Eigen::Index cc = 0; cc < w; ++cc) {
+      for (Eigen::Index r = 0; r < w; ++r) S(r, cc) = -gamma * J(kept[r], kept[cc]);
+      S(cc, cc) += 1;
+    }
+    for (Eigen::Index e = 0; e < k; ++e) {
+      coupling(e) = -gamma * J(rows[e], partners[e]);
+      for (Eigen::Index r = 0; r < w; ++r) E(r, e) = -gamma * J(kept[r], rows[e]);
+      S.col(index[partners[e]]) -= E.col(e) * coupling(e);
+    }
+    const Eigen::VectorXd b = Eigen::VectorXd::NullaryExpr(n, [&] { return u(rng); });
+    Eigen::VectorXd r(w), bp(k);
+    for (Eigen::Index i = 0; i < w; ++i) r(i) = b(kept[i]);
+    for (Eigen::Index e = 0; e < k; ++e) bp(e) = b(rows[e]);
+    r.noalias() -= E * bp;
+    const Eigen::VectorXd xw = S.partialPivLu().solve(r);
+    Eigen::VectorXd x(n);
+    lu.solve(b.data(), x.data());
+    for (Eigen::Index i = 0; i < w; ++i) EXPECT_EQ(x(kept[i]), xw(i)) << c[0] << " pairs";
+    for (Eigen::Index e = 0; e < k; ++e)
+      EXPECT_EQ(x(rows[e]), bp(e) - coupling(e) * xw(index[partners[e]])) << c[0] << " pairs";
+  }
 }
 
 TEST(SecondOrderLu, SolvesInPlace) {
