@@ -27,5 +27,5 @@ per_call() {
   echo "$n $3" | awk '{ printf "%.0f", $1 / $2 }'
 }
 
-# ratio A B: A / B to three decimals.
-ratio() { echo "$1 $2" | awk '{ printf "%.3f", $1 / $2 }'; }
+# ratio A B [DIGITS]: A / B to DIGITS decimals (3 unless given).
+ratio() { echo "$1 $2 ${3:-3}" | awk '{ printf "%.*f", $3, $1 / $2 }'; }

@@ -22,7 +22,8 @@ run_hand=$(total "$bench" bdf-hand 1)
 echo "instructions per right-hand side:  parsed $rhs  hand $rhs_hand"
 echo "instructions of one BDF run (10 s, 1e-10):  parsed $run  hand $run_hand"
 echo "rhs parsed / hand = $(ratio "$rhs" "$rhs_hand")"
-run_ratio=$(ratio "$run" "$run_hand")
+# Four digits: the two runs are within a few parts in 10^4.
+run_ratio=$(ratio "$run" "$run_hand" 4)
 echo "run parsed / hand = $run_ratio"
 if [ -n "$max_run" ] && awk "BEGIN { exit !($run_ratio > $max_run) }"; then
   echo "run parsed / hand above $max_run"
