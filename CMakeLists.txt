@@ -67,7 +67,10 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 # SUNDIALS' own CMake package drags in MPI, PETSc and hypre; we need only the
 # serial solvers, so the libraries are found directly.
 find_path(SUNDIALS_INCLUDE_DIR cvode/cvode.h REQUIRED)
-set(sundials_components cvode arkode nvecserial sunmatrixdense sunlinsoldense
+# CVODES, not CVODE: it holds all of CVODE's API (the integrators use it
+# as CVODE) and adds forward sensitivities (solvers/cvodes_sensitivity).
+# Linking both would give two definitions of every CVode* function.
+set(sundials_components cvodes arkode nvecserial sunmatrixdense sunlinsoldense
     sunmatrixband sunlinsolband
     sunnonlinsolnewton sunnonlinsolfixedpoint)
 foreach(c IN LISTS sundials_components)

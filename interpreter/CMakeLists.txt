@@ -32,17 +32,20 @@ clyde_room(clyde_compile ${I}/compile
                    compile/model_clone.cpp
            PUBLIC clyde_check clyde_ops clyde_system PRIVATE clyde_text)
 
-# ODE solvers behind one interface: SUNDIALS (CVODE, ARKODE), fixed-step RK.
+# ODE solvers behind one interface: SUNDIALS (CVODES, ARKODE), fixed-step RK;
+# CVODES' forward sensitivities.
 # Nothing of ours; SUNDIALS' headers stay inside the room.
 clyde_room(clyde_solvers ${I}/solvers
            SOURCES solvers/integrator.cpp solvers/sundials_integrator.cpp
                    solvers/cvode_integrator.cpp solvers/arkode_integrator.cpp
                    solvers/eigen_dense_solver.cpp solvers/second_order_lu.cpp
+                   solvers/cvodes_sensitivity.cpp
            PUBLIC Eigen3::Eigen PRIVATE sundials_serial clyde_text)
 
 # A model run over time: the simulator, discrete events, results.
 clyde_room(clyde_run ${I}/run SOURCES run/simulator.cpp run/results.cpp run/non_finite.cpp run/jacobian.cpp
                    run/tape_jacobian.cpp run/model_ode.cpp run/block_events.cpp run/sweep.cpp
+                   run/sensitivity_check.cpp run/sensitivity_rhs.cpp run/sensitivity_run.cpp
            PUBLIC clyde_compile clyde_solvers clyde_lang clyde_text)
 
 # Analysis of results and models: the dominant frequency of a signal, and

@@ -122,7 +122,7 @@ class Fitter {
           else if (step <= pr_.x_tolerance * size) converged = "a step below " + format_number(pr_.x_tolerance) + " relative";
           else if (rss - rss_new <= pr_.f_tolerance * rss && predicted <= pr_.f_tolerance * rss)
             converged = "a reduction of the sum of squares below " + format_number(pr_.f_tolerance) + " relative";
-          if (converged.empty() && pr_.broyden) {
+          if (converged.empty() && broyden()) {
             // Broyden's rank-one update: J dx = r_new - r from now on.
             J += ((r - r_new) - J * dx) * dx.transpose() / dx.squaredNorm();
             D = D.cwiseMax(J.colwise().norm().transpose());
@@ -154,7 +154,7 @@ class Fitter {
       // Converged: the last Jacobian by differences stays, computed one
       // step (a tiny one, or none) before x, for the standard errors.
       if (!converged.empty() && fresh) break;
-      if (!converged.empty() || refreshed || !pr_.broyden) {
+      if (!converged.empty() || refreshed || !broyden()) {
         converged.clear();
         if (!refresh()) return std::nullopt;
       }
@@ -172,6 +172,7 @@ class Fitter {
     f.start_rms_error = std::sqrt(start_rss / static_cast<double>(N));
     f.iterations = iterations_;
     f.evaluations = evaluations_;
+    f.jacobian_evaluations = jacobian_evaluations_;
     f.converged = converged;
     // sigma^2 (J^T J)^-1 = sigma^2 P R^-1 R^-T P^T from J P = Q R.
     Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(J);
@@ -198,6 +199,8 @@ class Fitter {
   }
 
  private:
+  bool broyden() const { return pr_.broyden && !pr_.jacobian; }
+
   std::optional<OutputErrorFit> failed(const std::string& why) {
     why_ = why;
     return std::nullopt;
@@ -213,9 +216,33 @@ class Fitter {
     return true;
   }
 
+  // The problem's own Jacobian's free columns.
+  bool given_jacobian(const Eigen::VectorXd& x, const Eigen::VectorXd& r, Eigen::MatrixXd& J) {
+    ++jacobian_evaluations_;
+    Eigen::MatrixXd all;
+    std::string problem;
+    if (!pr_.jacobian(free_.full(x), all, problem)) {
+      why_ = "the Jacobian cannot be had: " + problem;
+      return false;
+    }
+    if (all.rows() != r.size() || all.cols() != pr_.start.size()) {
+      why_ = "the Jacobian has " + std::to_string(all.rows()) + " x " + std::to_string(all.cols()) +
+             " entries, not " + std::to_string(r.size()) + " x " + std::to_string(pr_.start.size());
+      return false;
+    }
+    if (!all.allFinite()) {
+      why_ = "the Jacobian is not finite";
+      return false;
+    }
+    J.resize(r.size(), x.size());
+    for (Eigen::Index j = 0; j < x.size(); ++j) J.col(j) = all.col(free_.index[static_cast<size_t>(j)]);
+    return true;
+  }
+
   // Central differences; one-sided where one side cannot be evaluated (a
   // parameter at the edge of its range).
   bool jacobian(const Eigen::VectorXd& x, const Eigen::VectorXd& r, Eigen::MatrixXd& J) {
+    if (pr_.jacobian) return given_jacobian(x, r, J);
     const Eigen::Index n = x.size();
     J.resize(r.size(), n);
     for (Eigen::Index j = 0; j < n; ++j) {
@@ -244,6 +271,7 @@ class Fitter {
   Free free_;
   int iterations_ = 0;
   int evaluations_ = 0;
+  int jacobian_evaluations_ = 0;
 };
 
 }  // namespace

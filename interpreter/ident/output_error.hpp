@@ -1,11 +1,13 @@
 // An output-error fit: the parameters p that minimise the sum of squares of
 // a residual vector r(p) (simulated outputs minus measured ones) by
 // Levenberg-Marquardt, with any parameter held at its value. r comes from a
-// callback, so nothing here knows of models or simulations; the Jacobian is
-// by central differences of whole evaluations (each a re-simulation), the
-// fallback the issue allows: the engine links CVODE, not CVODES, and its
-// models' events (sampled controllers, friction switches, sticking) make
-// jumps in the sensitivities that CVODES would not apply.
+// callback, so nothing here knows of models or simulations. So does the
+// Jacobian when the caller has one (`jacobian`: the session's from CVODES
+// forward sensitivities, run/sensitivity_run.hpp, for models that are
+// continuous and smooth over the fit); otherwise it is by central
+// differences of whole evaluations (each a re-simulation), the fallback for
+// models whose events (sampled controllers, friction switches, sticking,
+// resets) make jumps in the sensitivities that CVODES would not apply.
 #pragma once
 
 #include <functional>
@@ -20,12 +22,19 @@ namespace clyde::interp {
 // r at the full parameter vector p (fixed ones at their values); false with
 // `why` when it cannot be had (a simulation fails, p outside a range).
 using Residuals = std::function<bool(const Eigen::VectorXd& p, Eigen::VectorXd& r, std::string& why)>;
+// dr/dp at p, one column per parameter (fixed ones' columns are ignored);
+// false with `why` when it cannot be had.
+using ResidualJacobian = std::function<bool(const Eigen::VectorXd& p, Eigen::MatrixXd& J, std::string& why)>;
 
 struct OutputErrorProblem {
   std::vector<std::string> names;
   Eigen::VectorXd start;    // every parameter; fixed ones at their values
   std::vector<bool> fixed;  // per parameter
   Residuals residuals;
+  // When set, every Jacobian comes from it (a fresh one at every accepted
+  // step: Broyden's updates are not used) instead of differences of
+  // `residuals`.
+  ResidualJacobian jacobian;
   // The difference step of parameter j: relative_step * max(|p_j|, |start_j|)
   // (relative_step itself when both are 0). Chosen by the caller well above
   // the evaluation's own noise (a solver's tolerance): the cube root of it
@@ -69,6 +78,7 @@ struct OutputErrorFit {
   // the standard errors and the condition number.
   int iterations = 0;
   int evaluations = 0;             // calls of residuals (simulations)
+  int jacobian_evaluations = 0;    // calls of the problem's jacobian
   std::string converged;           // which test stopped it
 };
 

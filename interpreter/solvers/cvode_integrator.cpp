@@ -1,13 +1,14 @@
-// CVODE behind the Integrator interface: creating and configuring the solver
-// (BDF or Adams; Newton with the problem's own Jacobian where it offers one,
-// banded and factored by SUNDIALS' band solver where its band is narrow,
+// CVODE (its API, from the CVODES library, which the engine links for
+// cvodes_sensitivity.hpp) behind the Integrator interface: creating and
+// configuring the solver (BDF or Adams; Newton with the problem's own
+// Jacobian where it offers one, banded and factored by SUNDIALS' band solver where its band is narrow,
 // else dense and factored by Eigen (through the half-size Schur complement
 // for a second-order system), or with CVODE's difference quotients;
 // tolerances, roots) and the hooks the shared SundialsIntegrator logic calls.
 #include "interpreter/solvers/cvode_integrator.hpp"
 
-#include <cvode/cvode.h>
-#include <cvode/cvode_ls.h>
+#include <cvodes/cvodes.h>
+#include <cvodes/cvodes_ls.h>
 #include <sunlinsol/sunlinsol_band.h>
 #include <sunmatrix/sunmatrix_band.h>
 #include <sunmatrix/sunmatrix_dense.h>

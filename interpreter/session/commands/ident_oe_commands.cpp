@@ -1,8 +1,11 @@
 // IDENT OE: the output-error fit of any parameters of the session's model.
-//   ident oe P ... -> Y [= COLUMN] ... [from RUN] [start ls]
+//   ident oe P ... -> Y [= COLUMN] ... [from RUN] [start ls] [jacobian sens|diff]
 // simulates the model over the data's time, storing at the data's points,
 // and adjusts P (Levenberg-Marquardt, interpreter/ident/output_error) until
-// the simulated Y match the data run's COLUMNs in least squares. The trial
+// the simulated Y match the data run's COLUMNs in least squares. The
+// Jacobian comes from CVODES forward sensitivities (run/sensitivity_run)
+// when the model qualifies (run/sensitivity_check), else from differences
+// of simulations, and the report says which and why. The trial
 // simulations run on a RunState of their own and are never kept; the
 // settings change, and one run is kept, only when the fit succeeds.
 #include <algorithm>
@@ -11,6 +14,8 @@
 
 #include "interpreter/ident/identification.hpp"
 #include "interpreter/ident/output_error.hpp"
+#include "interpreter/run/sensitivity_check.hpp"
+#include "interpreter/run/sensitivity_run.hpp"
 #include "interpreter/run/simulator.hpp"
 #include "interpreter/session/command_runner.hpp"
 #include "interpreter/text/suggest.hpp"
@@ -65,7 +70,7 @@ void CommandRunner::ident_oe() {
     print_output_error(s_.out(), *s_.identification());
     return;
   }
-  const std::string usage = " (usage: ident oe P ... -> Y [= COLUMN] ... [from RUN] [start ls])";
+  const std::string usage = " (usage: ident oe P ... -> Y [= COLUMN] ... [from RUN] [start ls] [jacobian sens|diff])";
   const Model& m = model();
   auto keyword = [&](size_t i) {
     return cmd_.args[i].kind == ast::CommandArg::Kind::Word ? ast::lower(word(i)) : std::string();
@@ -102,9 +107,18 @@ void CommandRunner::ident_oe() {
   std::optional<size_t> run_arg;
   bool start_ls = false;
   size_t start_arg = 0;
+  std::string jacobian_choice;  // "", "sens" or "diff"
+  size_t jacobian_arg = 0;
   for (; i < n_args; ++i) {
     const std::string k = keyword(i);
-    if (k == "from") {
+    if (k == "jacobian") {
+      if (i + 1 >= n_args || (keyword(i + 1) != "sens" && keyword(i + 1) != "diff"))
+        fail(i + 1 < n_args ? cmd_.args[i + 1].offset : cmd_.end,
+             "expected 'sens' or 'diff' after 'jacobian' (CVODES sensitivities or differences of simulations)" +
+                 usage);
+      jacobian_arg = i;
+      jacobian_choice = keyword(++i);
+    } else if (k == "from") {
       if (i + 1 >= n_args) fail(cmd_.end, "expected a run number after 'from' (disp runs lists them)" + usage);
       run_arg = ++i;
     } else if (k == "start") {
@@ -244,7 +258,34 @@ void CommandRunner::ident_oe() {
     return true;
   };
 
+  // The Jacobian: CVODES' sensitivities where the model qualifies (or
+  // `jacobian sens` insists), else differences of simulations.
+  const std::optional<std::string> obstacle = sensitivity_obstacle(m, params);
+  if (jacobian_choice == "sens" && obstacle)
+    fail_arg(jacobian_arg + 1, "no sensitivities for this model: " + *obstacle +
+                                   "; without 'jacobian sens' ident oe differences simulations instead");
+  const bool sensitivities = jacobian_choice != "diff" && !obstacle;
+  const std::vector<double> times(r->time.begin(), r->time.end());
+  std::string differenced;  // block units the sensitivities differenced
+  ResidualJacobian sensitivity_jacobian = [&](const Eigen::VectorXd& p, Eigen::MatrixXd& J, std::string& why) {
+    Overrides pars = settings;
+    for (size_t j = 0; j < np; ++j) pars[params[j]] = p(static_cast<Eigen::Index>(j));
+    const OutputSensitivities os = output_sensitivities(m, s_.settings(), pars, s_.initial_values(), params, store,
+                                                        t0, times, &s_.interrupt_flag());
+    if (s_.interrupt_flag()) fail(cmd_.offset, "ident oe interrupted; nothing changed", cmd_.verb.length());
+    if (!os.failure.empty()) {
+      why = "a simulation with sensitivities failed: " + os.failure;
+      return false;
+    }
+    J.resize(static_cast<Eigen::Index>(N * outputs.size()), static_cast<Eigen::Index>(np));
+    for (size_t q = 0; q < outputs.size(); ++q)
+      J.middleRows(static_cast<Eigen::Index>(q * N), static_cast<Eigen::Index>(N)) = os.d[q];
+    differenced = differenced_text(m, os.differenced_blocks);
+    return true;
+  };
+
   OutputErrorProblem problem;
+  if (sensitivities) problem.jacobian = sensitivity_jacobian;
   for (int v : params) problem.names.push_back(m.display_name(v));
   problem.start = start;
   problem.fixed.assign(np, false);
@@ -270,10 +311,18 @@ void CommandRunner::ident_oe() {
   id->t_first = t0;
   id->t_last = t1;
   id->how = "Levenberg-Marquardt from " + start_text + ", " + std::to_string(fit->iterations) +
-               " iterations, " + std::to_string(fit->evaluations) + " simulations; converged on " +
-               fit->converged;
-  id->jacobian = "Jacobian by central differences of whole simulations (step " + format_number(problem.relative_step, 3) +
-              " relative; CVODES sensitivities are not used), standard errors sigma^2 (J^T J)^-1";
+            " iterations, " + std::to_string(fit->evaluations) + " simulations" +
+            (sensitivities ? " and " + std::to_string(fit->jacobian_evaluations) + " with sensitivities" : "") +
+            "; converged on " + fit->converged;
+  const std::string se_text = "standard errors sigma^2 (J^T J)^-1";
+  if (sensitivities)
+    id->jacobian = "Jacobian from CVODES forward sensitivities (" + std::to_string(np) +
+                   " parameters, staggered, error-controlled; their right-hand side by AD of the tapes" +
+                   (differenced.empty() ? "" : ", " + differenced) + "), " + se_text;
+  else
+    id->jacobian = "Jacobian by central differences of whole simulations (step " +
+                   format_number(problem.relative_step, 3) + " relative), not CVODES sensitivities: " +
+                   (obstacle ? *obstacle : std::string("jacobian diff asked for it")) + "; " + se_text;
   id->start = start;
   id->start_rms_error = fit->start_rms_error;
   LeastSquaresFit& f = id->fit;
