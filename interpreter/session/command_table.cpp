@@ -70,7 +70,7 @@ const std::vector<CommandInfo>& command_table() {
       {"impulse", "impulse T1 [DT] [modes N]", "the unit impulse response from 0 to T1 (every DT), kept as a run",
        &CommandRunner::impulse},
       {"ident", "ident [ls dcmotor U -> Y [speed W] [filter BW] [hold H [H]] [fix P[: V] ...] [from RUN] | "
-                "oe P ... -> Y [= COLUMN] ... [from RUN] [start ls]]",
+                "oe P ... -> Y [= COLUMN] ... [from RUN] [start ls] [jacobian sens|diff]]",
        "identify a0 a1 a2 f1 f2 of a DC motor with friction from stored signals by least squares "
        "through state-variable filters, or any parameters by output error (alone: the last estimates)",
        &CommandRunner::ident},

@@ -274,7 +274,8 @@ void CommandRunner::ident_oe() {
                                                         t0, times, &s_.interrupt_flag());
     if (s_.interrupt_flag()) fail(cmd_.offset, "ident oe interrupted; nothing changed", cmd_.verb.length());
     if (!os.failure.empty()) {
-      why = "a simulation with sensitivities failed: " + os.failure;
+      why = "a simulation with sensitivities failed: " + os.failure +
+            " (jacobian diff differences simulations instead)";
       return false;
     }
     J.resize(static_cast<Eigen::Index>(N * outputs.size()), static_cast<Eigen::Index>(np));

@@ -178,6 +178,16 @@ TEST_F(Sensitivity, ThroughANativeBlockDifferencedByItsUnits) {
   }
 }
 
+TEST_F(Sensitivity, AFailedRunSaysWhereItStopped) {
+  // x' = a x^2 from 1 at a = 1 blows up at t = 1.
+  write("blow.t", "CONTINUOUS SYSTEM blow\nSTATE x\nDER dx\ndx = a*x*x\na: 1\nx: 1\nEND\n");
+  ASSERT_TRUE(run("syst blow")) << err();
+  const interp::OutputSensitivities os =
+      interp::output_sensitivities(model(), accurate(), {}, {}, {variable("a")}, {variable("x")}, 0, grid(2, 20));
+  EXPECT_EQ(os.failure.rfind("CVODES stopped at t = 0.99", 0), 0u) << os.failure;
+  if (std::getenv("SENS_SHOW")) std::printf("%s\n", os.failure.c_str());
+}
+
 TEST_F(Sensitivity, ModelsWithEventsAreRefused) {
   write("osc.t", "CONTINUOUS SYSTEM osc\nSTATE x v\nDER dx dv\ndx = v\ndv = -k*x - c*v\nk: 4\nc: 0.5\nx: 1\nEND\n");
   write("cnt.t", "DISCRETE SYSTEM cnt\nSTATE n\nNEW nn\nTIME t\nTSAMP ts\nnn = n + 1\nts = t + 0.1\nEND\n");
