@@ -10,12 +10,12 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
-#include <regex>
 #include <sstream>
 
 #include "blocks/registry.hpp"
@@ -76,6 +76,14 @@ struct Fixture {
   }
 };
 
+// The number just before `what` in the report, or -1.
+double number_before(const std::string& text, const std::string& what) {
+  const size_t at = text.find(what);
+  if (at == std::string::npos) return -1;
+  const size_t from = text.find_last_not_of("0123456789", at - 1) + 1;
+  return std::stod(text.substr(from, at - from));
+}
+
 Fixture& fixture() {
   static Fixture f;
   return f;
@@ -105,11 +113,8 @@ void BM_IdentOeJacobian(benchmark::State& state) {
       break;
     }
     const std::string text = f.out.str();
-    std::smatch m;
-    if (std::regex_search(text, m, std::regex("(\\d+) simulations( and (\\d+) with sensitivities)?"))) {
-      simulations = std::stod(m[1]);
-      sensitivity_runs = m[3].matched ? std::stod(m[3]) : 0;
-    }
+    simulations = number_before(text, " simulations");
+    sensitivity_runs = std::max(0.0, number_before(text, " with sensitivities"));
     if (std::getenv("OE_BENCH_SHOW")) std::fprintf(stderr, "%s", text.c_str());
   }
   state.counters["simulations"] = simulations;

@@ -5,7 +5,6 @@
 // for the motor's events; `jacobian sens` refused where it cannot be had.
 #include <cmath>
 #include <random>
-#include <regex>
 #include <string>
 
 #include "blocks/registry.hpp"
@@ -40,13 +39,18 @@ class IdentOeSens : public SessionTest {
     for (double& v : noisy.data) v += noise(rng);
     session().keep(std::move(noisy));
   }
-  // "N simulations" and "M with sensitivities" of the last report.
+  // "N simulations" and "M with sensitivities" of the last report (std::regex
+  // draws a false maybe-uninitialized from GCC 12 in the sanitised build).
   std::pair<int, int> simulations() {
-    std::smatch m;
     const std::string text = out();
-    if (!std::regex_search(text, m, std::regex("(\\d+) simulations( and (\\d+) with sensitivities)?")))
-      return {-1, -1};
-    return {std::stoi(m[1]), m[3].matched ? std::stoi(m[3]) : 0};
+    auto number_before = [&](const std::string& what) {
+      const size_t at = text.find(what);
+      if (at == std::string::npos) return -1;
+      const size_t from = text.find_last_not_of("0123456789", at - 1) + 1;
+      return std::stoi(text.substr(from, at - from));
+    };
+    const int sens = number_before(" with sensitivities");
+    return {number_before(" simulations"), sens < 0 ? 0 : sens};
   }
 };
 
