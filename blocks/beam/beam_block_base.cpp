@@ -79,6 +79,26 @@ void LinearBeamBlock::evaluate(int unit, interp::BlockValues& v) {
     v.set(derivative_of(states_[i]), y_(static_cast<Eigen::Index>(i)));
 }
 
+bool LinearBeamBlock::jacobian(int unit, interp::BlockValues&, Eigen::MatrixXd& d) {
+  const Eigen::Index n = static_cast<Eigen::Index>(states_.size());
+  if (unit == output_unit_) {
+    // Row r is the r-th of theta, ytip, thetatip that is an output (theta
+    // may be a state instead).
+    Eigen::Index r = 0;
+    for (size_t i = 0; i < outputs_.size(); ++i) {
+      if (variables()[static_cast<size_t>(outputs_[i])].kind != interp::BlockVarKind::Output) continue;
+      for (Eigen::Index l = 0; l < n; ++l) d(r, states_[static_cast<size_t>(l)]) = C_(static_cast<Eigen::Index>(i), l);
+      ++r;
+    }
+    return true;
+  }
+  for (Eigen::Index k = 0; k < n; ++k) {
+    for (Eigen::Index l = 0; l < n; ++l) d(k, states_[static_cast<size_t>(l)]) = A_(k, l);
+    d(k, tau_) = B_(k);
+  }
+  return true;
+}
+
 bool parse_modes(const std::vector<std::string>& args, int fallback, int& modes, std::string& error) {
   static const interp::Range kModes{.min = 1, .max = 200, .integer = true};
   modes = fallback;

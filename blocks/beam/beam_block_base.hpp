@@ -16,6 +16,8 @@ namespace clyde::blocks::beam {
 class LinearBeamBlock : public interp::Block {
  public:
   void evaluate(int unit, interp::BlockValues& values) override;
+  // Exact: the rows of [A B] and of C.
+  bool jacobian(int unit, interp::BlockValues& values, Eigen::MatrixXd& d) override;
 
  protected:
   // Declares the parameters, tau and the outputs ytip and thetatip; the

@@ -14,6 +14,8 @@
 #include <vector>
 
 #include "blocks/arm_block.hpp"
+#include "blocks/beam/beam_exact_block.hpp"
+#include "blocks/beam/beam_modal_block.hpp"
 #include "blocks/beam/beam_ritz.hpp"
 #include "blocks/beam/beam_springs.hpp"
 #include "blocks/spring_beam.hpp"
@@ -81,7 +83,7 @@ TEST(ExactJacobian, BeamRitzAgreesWithTheStencilAtRandomStates) {
 // The chains: beam_springs on its hub, springbeam clamped (both over
 // blocks/beam/spring_chain), and the arm block's thesis arm and a table with
 // a prismatic joint and twists, with every joint term and gravity.
-TEST(ExactJacobian, ChainsAgreeWithTheStencilAtRandomStates) {
+TEST(ExactJacobian, ChainsAndLinearBeamsAgreeWithTheStencilAtRandomStates) {
   std::mt19937 rng(17);
   std::string error;
   struct Case {
@@ -99,6 +101,9 @@ TEST(ExactJacobian, ChainsAgreeWithTheStencilAtRandomStates) {
                    {{"b1", 0.3}, {"k2", 5}, {"r2", 0.2}, {"c3", 0.1}, {"me", 0.5}}, 1.5, 2});
   const std::string table = std::string(CLYDE_SOURCE_DIR) + "/tests/blocks/arms/slide3.dh";
   cases.push_back({"arm slide3", ArmBlock::make({table}, error), {{"me", 0.2}}, 0.8, 1});
+  // The linear beams: [A B] and C of their realisations.
+  cases.push_back({"beam_modal(4)", beam::BeamModalBlock::make({"4"}, error), {{"m", 0.1}, {"I0", 0.2}}, 0.3, 3});
+  cases.push_back({"beam_exact(5)", beam::BeamExactBlock::make({"5"}, error), {{"m", 0.1}, {"a", 0.5}}, 0.3, 3});
   for (Case& c : cases) {
     ASSERT_TRUE(c.block) << c.name << ": " << error;
     test::BlockBench bench(std::move(c.block));

@@ -142,25 +142,40 @@ TEST_F(Sensitivity, MassSpringDamperAndAnOutputAgainstDifferences) {
 }
 
 TEST_F(Sensitivity, ThroughANativeBlockDifferencedByItsUnits) {
-  // A parsed PD controller's gains move the arm block's torques; the
-  // block has no Jacobian of its own, so its units are differenced.
-  write("pd.t", "CONTINUOUS SYSTEM pd\nINPUT q1 q2 q3 qd1 qd2 qd3\nOUTPUT u1 u2 u3\n"
-                "u1 = kp*(0.3 - q1) - kd*qd1\nu2 = kp*(0.5 - q2) - kd*qd2\nu3 = kp*(0.2 - q3) - kd*qd3\n"
-                "kp: 20\nkd: 4\nEND\n");
-  write("loop.t", "CONNECTING SYSTEM loop\nq1[pd] = q1[a]\nq2[pd] = q2[a]\nq3[pd] = q3[a]\n"
-                  "qd1[pd] = qd1[a]\nqd2[pd] = qd2[a]\nqd3[pd] = qd3[a]\n"
-                  "tau1[a] = u1[pd]\ntau2[a] = u2[pd]\ntau3[a] = u3[pd]\nEND\n");
+  // A parsed PD-controlled three-link arm whose M^-1 and Q come from the
+  // mq3 block (the thesis's MQValue as native code); the block has no
+  // Jacobian of its own, so its units are differenced.
+  std::string tl = "CONTINUOUS SYSTEM tl\nINPUT MM11 MM12 MM13 MM21 MM22 MM23 MM31 MM32 MM33 Q1 Q2 Q3\n"
+                   "STATE theta1 theta2 theta3 thetadot1 thetadot2 thetadot3\n"
+                   "DER dtheta1 dtheta2 dtheta3 dthetadot1 dthetadot2 dthetadot3\n"
+                   "u1 = kp*(0.3 - theta1) - kd*thetadot1\nu2 = kp*(0.5 - theta2) - kd*thetadot2\n"
+                   "u3 = kp*(0.2 - theta3) - kd*thetadot3\n";
+  for (int i = 1; i <= 3; ++i) {
+    const std::string k = std::to_string(i);
+    tl += "dtheta" + k + " = thetadot" + k + "\ndthetadot" + k + " = MM" + k + "1*(u1 - Q1) + MM" + k +
+          "2*(u2 - Q2) + MM" + k + "3*(u3 - Q3)\n";
+  }
+  write("tl.t", tl + "kp: 20\nkd: 4\nEND\n");
+  std::string loop = "CONNECTING SYSTEM loop\n";
+  for (const char* v : {"theta1", "theta2", "theta3", "thetadot1", "thetadot2", "thetadot3"})
+    loop += std::string(v) + "[m] = " + v + "[tl]\n";
+  for (int i = 1; i <= 3; ++i) {
+    const std::string k = std::to_string(i);
+    loop += "Q" + k + "[tl] = Q" + k + "[m]\n";
+    for (int j = 1; j <= 3; ++j) loop += "MM" + k + std::to_string(j) + "[tl] = MM" + k + std::to_string(j) + "[m]\n";
+  }
+  write("loop.t", loop + "END\n");
   blocks::register_all();
-  ASSERT_TRUE(run("syst a=arm pd loop")) << err();
+  ASSERT_TRUE(run("syst tl m=mq3 loop")) << err();
   const std::vector<int> params = {variable("kp"), variable("kd")};
   ASSERT_FALSE(interp::sensitivity_obstacle(model(), params));
-  const int q2 = variable("q2");
+  const int q2 = variable("theta2");
   const std::vector<double> times = grid(1, 10);
   const interp::OutputSensitivities os =
       interp::output_sensitivities(model(), accurate(), {}, {}, params, {q2}, 0, times);
   ASSERT_EQ(os.failure, "");
   ASSERT_EQ(os.differenced_blocks.size(), 1u);
-  EXPECT_EQ(interp::differenced_text(model(), os.differenced_blocks), "central differences of the units of block a");
+  EXPECT_EQ(interp::differenced_text(model(), os.differenced_blocks), "central differences of the units of block m");
   const double values[] = {20, 4};
   for (size_t j = 0; j < 2; ++j) {
     const double h = 1e-3 * values[j];
@@ -174,7 +189,7 @@ TEST_F(Sensitivity, ThroughANativeBlockDifferencedByItsUnits) {
     }
     EXPECT_GT(scale, 1e-3) << j;
     EXPECT_LT(worst, 1e-8 * scale) << j;
-    if (std::getenv("SENS_SHOW")) std::printf("arm, parameter %zu: %.3g relative\n", j, worst / scale);
+    if (std::getenv("SENS_SHOW")) std::printf("mq3, parameter %zu: %.3g relative\n", j, worst / scale);
   }
 }
 
