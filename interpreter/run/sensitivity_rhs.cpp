@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "interpreter/run/tape_jacobian.hpp"
+
 namespace clyde::interp {
 
 ModelSensitivity::ModelSensitivity(const Model& m, RunState& st, const std::vector<int>& parameters,
@@ -56,16 +58,7 @@ void ModelSensitivity::seed(size_t pass, double t, const double* y, const double
   }
 }
 
-void ModelSensitivity::note_differenced() {
-  for (int c : calls_.differenced()) {
-    const Block* b = m_.calls()[static_cast<size_t>(c)].block;
-    for (size_t i = 0; i < m_.blocks().size(); ++i)
-      if (m_.blocks()[i].block.get() == b &&
-          std::find(differenced_.begin(), differenced_.end(), static_cast<int>(i)) == differenced_.end())
-        differenced_.push_back(static_cast<int>(i));
-  }
-  std::sort(differenced_.begin(), differenced_.end());
-}
+void ModelSensitivity::note_differenced() { add_differenced_blocks(m_, calls_, differenced_); }
 
 int ModelSensitivity::sensitivity_rhs(double t, const double* y, const double* const* s, double* const* sdot) {
   ++sensitivity_calls;

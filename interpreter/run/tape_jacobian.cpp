@@ -28,16 +28,20 @@ void TapeJacobian::directional(const double* slots, const double* modes,
   }
 }
 
-std::vector<int> TapeJacobian::differenced_blocks() const {
-  std::vector<int> blocks;
-  for (int c : calls_.differenced()) {
-    const Block* b = m_.calls()[static_cast<size_t>(c)].block;
-    for (size_t i = 0; i < m_.blocks().size(); ++i)
-      if (m_.blocks()[i].block.get() == b &&
+void add_differenced_blocks(const Model& m, const CallDerivatives& calls, std::vector<int>& blocks) {
+  for (int c : calls.differenced()) {
+    const Block* b = m.calls()[static_cast<size_t>(c)].block;
+    for (size_t i = 0; i < m.blocks().size(); ++i)
+      if (m.blocks()[i].block.get() == b &&
           std::find(blocks.begin(), blocks.end(), static_cast<int>(i)) == blocks.end())
         blocks.push_back(static_cast<int>(i));
   }
   std::sort(blocks.begin(), blocks.end());
+}
+
+std::vector<int> TapeJacobian::differenced_blocks() const {
+  std::vector<int> blocks;
+  add_differenced_blocks(m_, calls_, blocks);
   return blocks;
 }
 

@@ -50,6 +50,10 @@ class TapeJacobian {
   CallDerivatives calls_;
 };
 
+// Adds to `blocks` (sorted, each once) the blocks (indices into
+// m.blocks()) whose units `calls` differenced.
+void add_differenced_blocks(const Model& m, const CallDerivatives& calls, std::vector<int>& blocks);
+
 // The half-bandwidths (lower, upper) of df/dy for the right-hand-side tape,
 // from its dependencies: which state each slot depends on, propagated
 // through every instruction (a block unit's writes depend on all its
