@@ -6,6 +6,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "interpreter/analysis/complex_list.hpp"
+#include "interpreter/text/number_format.hpp"
 
 namespace clyde::interp {
 
@@ -13,9 +14,8 @@ std::optional<std::vector<std::complex<double>>> transmission_zeros(const StateS
                                                                     std::string& why) {
   const Eigen::Index n = sys.A.rows(), m = sys.B.cols(), p = sys.C.rows();
   if (m != p || m == 0) {
-    why = "zeros need a square channel (as many outputs as inputs), not " + std::to_string(p) +
-          " output" + (p == 1 ? "" : "s") + " and " + std::to_string(m) + " input" +
-          (m == 1 ? "" : "s");
+    why = "zeros need a square channel (as many outputs as inputs), not " + count_text(p, "output") + " and " +
+          count_text(m, "input");
     return std::nullopt;
   }
   const Eigen::Index k = n + m;

@@ -37,8 +37,8 @@ std::optional<LeastSquaresFit> fit_least_squares(const Regression& r, std::strin
     return std::nullopt;
   }
   if (n < q + 1) {
-    why = std::to_string(n) + " samples are too few for " + std::to_string(q) +
-          " free parameters (at least " + std::to_string(q + 1) + " are needed)";
+    why = count_text(n, "sample") + " are too few for " + count_text(q, "free parameter") + " (at least " +
+          std::to_string(q + 1) + " are needed)";
     return std::nullopt;
   }
   Eigen::MatrixXd Xf(n, q);

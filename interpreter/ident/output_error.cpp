@@ -41,8 +41,8 @@ class Fitter {
     if (!evaluate(x, r, problem)) return failed("at the start: " + problem);
     const Eigen::Index N = r.size();
     if (N < n + 1)
-      return failed(std::to_string(N) + " residuals cannot determine " + std::to_string(n) +
-                    " free parameters (at least " + std::to_string(n + 1) + " are needed)");
+      return failed(count_text(N, "residual") + " cannot determine " + count_text(n, "free parameter") +
+                    " (at least " + std::to_string(n + 1) + " are needed)");
     const double start_rss = r.squaredNorm();
     Eigen::MatrixXd J;
     if (!jacobian(x, r, J)) return std::nullopt;
@@ -80,7 +80,7 @@ class Fitter {
         break;
       }
       if (iterations_ >= pr_.max_iterations)
-        return failed("no convergence in " + std::to_string(pr_.max_iterations) + " iterations (rms error " +
+        return failed("no convergence in " + count_text(pr_.max_iterations, "iteration") + " (rms error " +
                       format_number(std::sqrt(rss / static_cast<double>(N)), 3) + ")");
       // min ||J dx + r||^2 + lambda ||D dx||^2 through J = Q R once, then the
       // small stacked [R; sqrt(lambda) D] for each lambda tried (MINPACK's

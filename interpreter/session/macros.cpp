@@ -252,8 +252,8 @@ void Session::call_macro(const Macro& macro, const CommandRef& call) {
   if (given > macro.formals.size()) {
     UserError e;
     e.diagnostics.error(call.file->source, cmd.args[macro.formals.size()].offset,
-                        "the macro " + macro.name + " takes " + std::to_string(macro.formals.size()) +
-                            " argument" + (macro.formals.size() == 1 ? "" : "s"),
+                        "the macro " + macro.name + " takes " +
+                            count_text(static_cast<long long>(macro.formals.size()), "argument"),
                         1);
     throw e;
   }

@@ -37,4 +37,8 @@ std::string format_number(double x, int significant_digits) {
 
 std::string format_full(double x) { return format_number(x, 17); }
 
+std::string count_text(long long n, const std::string& noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
 }  // namespace clyde::interp

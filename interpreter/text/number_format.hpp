@@ -22,4 +22,7 @@ std::string format_number(double x, int significant_digits);
 // programs read back (CSV, SIMNON data).
 std::string format_full(double x);
 
+// A count and its noun, plural unless 1: "1 iteration", "3 iterations".
+std::string count_text(long long n, const std::string& noun);
+
 }  // namespace clyde::interp

@@ -296,11 +296,8 @@ void CommandRunner::pzmap() {
   const int count = cmd_.args.empty() ? -1 : count_arg(0);
   const std::shared_ptr<const LinearAnalysis> a = current_linear();
   const std::vector<std::complex<double>> p = pole_values(*a, count), z = zero_values(*a, count);
-  const auto count_of = [](size_t n, const char* what) {
-    return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
-  };
-  keep_response(pole_zero_results(p, z),
-                "pole-zero map, " + count_of(p.size(), "pole") + " and " + count_of(z.size(), "zero"));
+  keep_response(pole_zero_results(p, z), "pole-zero map, " + count_text(static_cast<long long>(p.size()), "pole") +
+                                             " and " + count_text(static_cast<long long>(z.size()), "zero"));
 }
 
 void CommandRunner::need_channel(const LinearAnalysis& a) {

@@ -52,7 +52,7 @@ void print_identification(std::ostream& o, const Identification& id) {
     o << "  " << r[0] << std::string(w0 - r[0].size(), ' ') << "  " << std::string(w1 - r[1].size(), ' ')
       << r[1] << "  " << r[2] << "\n";
   o << "residual rms " << format_number(f.rms_residual, kSpreadDigits) << " (phi - phi_hat), condition number "
-    << format_number(f.condition, kSpreadDigits) << " (" << f.free_parameters << " free parameters)\n";
+    << format_number(f.condition, kSpreadDigits) << " (" << count_text(f.free_parameters, "free parameter") << ")\n";
   if (f.correlation_samples > 0)
     o << "standard errors allow for equation errors correlated over " << f.correlation_samples
       << " samples (Newey-West)\n";

@@ -59,7 +59,7 @@ void print_output_error(std::ostream& o, const Identification& id) {
   }
   o << "rms error " << format_number(f.rms_residual, kSpreadDigits) << " (from "
     << format_number(id.start_rms_error, kSpreadDigits) << "), condition number "
-    << format_number(f.condition, kSpreadDigits) << " (" << f.free_parameters << " free parameters)\n";
+    << format_number(f.condition, kSpreadDigits) << " (" << count_text(f.free_parameters, "free parameter") << ")\n";
   o << id.jacobian << "\n";
 }
 
@@ -311,8 +311,8 @@ void CommandRunner::ident_oe() {
   id->data_run = r->number;
   id->t_first = t0;
   id->t_last = t1;
-  id->how = "Levenberg-Marquardt from " + start_text + ", " + std::to_string(fit->iterations) +
-            " iterations, " + std::to_string(fit->evaluations) + " simulations" +
+  id->how = "Levenberg-Marquardt from " + start_text + ", " + count_text(fit->iterations, "iteration") + ", " +
+            count_text(fit->evaluations, "simulation") +
             (sensitivities ? " and " + std::to_string(fit->jacobian_evaluations) + " with sensitivities" : "") +
             "; converged on " + fit->converged;
   const std::string se_text = "standard errors sigma^2 (J^T J)^-1";

@@ -171,7 +171,7 @@ TEST(OutputError, Failures) {
   pr = decay_problem(data, Eigen::Vector3d(1, 2, 0));
   pr.max_iterations = 1;
   EXPECT_FALSE(interp::fit_output_error(pr, why));
-  EXPECT_EQ(why.substr(0, 30), "no convergence in 1 iterations");
+  EXPECT_EQ(why.substr(0, 31), "no convergence in 1 iteration (");
 }
 
 }  // namespace
