@@ -95,17 +95,11 @@ class DyngenSystems : public SessionTest {
     return t.chain;
   }
 
-};
-
-TEST_F(DyngenSystems, MotionSystemsSimulateAsTheArmBlockUpToSixLinks) {
-  std::mt19937_64 rng(1012);
-  for (const Case& c : cases()) {
-    const arm::Chain ch = chain(c);
-    const int n = ch.joints();
-    ASSERT_TRUE(run("dyngen " + c.name + ".dh motion gen_" + c.name + ".t")) << err();
-    // Both start from the same random state, no torques, for 10 s.
-    const arm::test::RandomState st = arm::test::random_state(ch, rng);
-    std::string commands = "syst gen_" + c.name + " arm(" + c.name + ".dh)\nstore";
+  // The largest difference of any position or rate between the generated
+  // system `generated` and the arm block on c's table over 10 s, both from
+  // `st`, no torques, dopri45 at 1e-12 and 1e-14.
+  double against_arm(const Case& c, const std::string& generated, int n, const arm::test::RandomState& st) {
+    std::string commands = "syst " + generated + " arm(" + c.name + ".dh)\nstore";
     std::vector<std::string> mine, block;
     for (int i = 1; i <= n; ++i) {
       const std::string k = std::to_string(i);
@@ -121,9 +115,21 @@ TEST_F(DyngenSystems, MotionSystemsSimulateAsTheArmBlockUpToSixLinks) {
                   num(st.qd[i]) + "\n";
     }
     commands += "algor dopri45\nerror 1e-12 1e-14\nsimu 0 10 0.01\n";
-    ASSERT_TRUE(run(commands)) << c.name << ": " << err();
-    ASSERT_EQ(results().rows(), 1001u);
-    const double worst = largest_difference(results(), mine, block);
+    EXPECT_TRUE(run(commands)) << c.name << ": " << err();
+    EXPECT_EQ(results().rows(), 1001u);
+    return largest_difference(results(), mine, block);
+  }
+};
+
+TEST_F(DyngenSystems, MotionSystemsSimulateAsTheArmBlockUpToSixLinks) {
+  std::mt19937_64 rng(1012);
+  for (const Case& c : cases()) {
+    const arm::Chain ch = chain(c);
+    const int n = ch.joints();
+    ASSERT_TRUE(run("dyngen " + c.name + ".dh motion gen_" + c.name + ".t")) << err();
+    // Both start from the same random state, no torques, for 10 s.
+    const arm::test::RandomState st = arm::test::random_state(ch, rng);
+    const double worst = against_arm(c, "gen_" + c.name, n, st);
     std::printf("  %-17s %d joints: motion system vs arm, largest difference over 10 s %.3g\n",
                 c.name.c_str(), n, worst);
     if (!c.chaotic) {
@@ -153,6 +159,40 @@ TEST_F(DyngenSystems, MotionSystemsSimulateAsTheArmBlockUpToSixLinks) {
     EXPECT_GT(spread, 1e-9) << c.name << " is not chaotic";
     EXPECT_LT(worst, 10 * spread) << c.name;
   }
+}
+
+TEST_F(DyngenSystems, SymbolicInverseMotionSystemsSimulateAsTheArmBlockUpToFourLinks) {
+  // `motion FILE.t inverse`: q'' = adj(M)/det(M) (tau - Q), Cramer's rule
+  // written once; the same motion as the arm block (and so as cholesky).
+  std::mt19937_64 rng(2024);
+  for (const Case& c : cases()) {
+    const arm::Chain ch = chain(c);
+    const int n = ch.joints();
+    if (c.chaotic || n > 4) continue;
+    ASSERT_TRUE(run("dyngen " + c.name + ".dh motion inv_" + c.name + ".t inverse")) << err();
+    const arm::test::RandomState st = arm::test::random_state(ch, rng);
+    const double worst = against_arm(c, "inv_" + c.name, n, st);
+    std::printf("  %-17s %d joints: inverse motion system vs arm, largest difference over 10 s %.3g\n",
+                c.name.c_str(), n, worst);
+    EXPECT_LT(worst, 1e-9) << c.name;
+  }
+}
+
+TEST_F(DyngenSystems, SymbolicInverseIsCramersRuleAndRefusedBeyondFourLinks) {
+  write("two.dh", first_joints("mixed6.dh", 2));
+  ASSERT_TRUE(run("dyngen two.dh motion inv2.t inverse")) << err();
+  std::ifstream in(dir() / "inv2.t");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string t = text.str();
+  EXPECT_NE(t.find("detM = M11*M22-M21^2\n"), std::string::npos) << t;
+  EXPECT_NE(t.find("MM11 = (M22)/detM\n"), std::string::npos) << t;
+  EXPECT_NE(t.find("MM21 = (-M21)/detM\n"), std::string::npos) << t;
+  EXPECT_NE(t.find("dthetadot2 = MM21*(tau1-Q1) + MM22*(tau2-Q2)\n"), std::string::npos) << t;
+  write("five.dh", first_joints("mixed6.dh", 5));
+  EXPECT_FALSE(run("dyngen five.dh motion inv5.t inverse"));
+  EXPECT_NE(err().find(":1:30: error: a symbolic inverse of M is written for up to 4 coordinates"), std::string::npos)
+      << err();
 }
 
 TEST_F(DyngenSystems, SystemOutputsAreCrbaAndRneaAtRandomStates) {

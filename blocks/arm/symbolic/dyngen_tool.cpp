@@ -38,7 +38,7 @@ interp::ToolError at(const Word& w, std::string message) {
 std::optional<interp::ToolError> run(std::string_view args, std::ostream& out) {
   const std::vector<Word> w = words(args);
   if (w.empty())
-    return interp::ToolError{"expected an arm table file: dyngen FILE [ne|le] [text|latex|system FILE.t|motion FILE.t|cpp FILE.cpp]",
+    return interp::ToolError{"expected an arm table file: dyngen FILE [ne|le] [text|latex|system FILE.t|motion FILE.t [cholesky|inverse]|cpp FILE.cpp]",
                              args.size(), 1};
   std::size_t k = 1;
   Method method = Method::NewtonEuler;
@@ -72,6 +72,8 @@ std::optional<interp::ToolError> run(std::string_view args, std::ostream& out) {
   }
   enum class Output { Text, Latex, System, Motion, Cpp } output = Output::Text;
   std::string target;
+  Solve solve = Solve::Cholesky;
+  size_t solve_word = 0;
   if (k < w.size()) {
     const std::string& o = w[k].text;
     if (o == "text") output = Output::Text;
@@ -90,6 +92,10 @@ std::optional<interp::ToolError> run(std::string_view args, std::ostream& out) {
       target = w[k++].text;
       if (std::filesystem::path(target).extension() != ".t")
         return at(w[k - 1], "a system file's name ends in .t, as in arm2.t");
+      if (output == Output::Motion && k < w.size() && (w[k].text == "cholesky" || w[k].text == "inverse")) {
+        solve = w[k].text == "inverse" ? Solve::Inverse : Solve::Cholesky;
+        solve_word = k++;
+      }
     } else if (output == Output::Cpp) {
       if (k >= w.size())
         return interp::ToolError{"expected the C++ file to write after 'cpp'", args.size(), 1};
@@ -136,12 +142,16 @@ std::optional<interp::ToolError> run(std::string_view args, std::ostream& out) {
         << "(const double* q, const double* qd, double* m, double* Q), " << d.n << " joints\n";
     return std::nullopt;
   }
+  if (solve == Solve::Inverse && d.n > kMaxInverseJoints)
+    return at(w[solve_word], "a symbolic inverse of M is written for up to " + std::to_string(kMaxInverseJoints) +
+                                 " coordinates (its cofactors grow as (n-1)!), not " + std::to_string(d.n) +
+                                 "; cholesky solves any size");
   if (output == Output::System || output == Output::Motion) {
     std::ostringstream text;
     const std::string name = std::filesystem::path(target).stem().string();
     const std::string problem =
         output == Output::System ? write_system(table.chain, d, method, name, source, text)
-                                 : write_motion_system(table.chain, d, method, name, source, text);
+                                 : write_motion_system(table.chain, d, method, name, source, text, solve);
     if (!problem.empty()) return at(w[0], problem);
     std::ofstream file(target, std::ios::binary);
     if (!(file << text.str()))
@@ -166,8 +176,8 @@ std::optional<interp::ToolError> run(std::string_view args, std::ostream& out) {
 
 interp::ToolType dyngen_tool() {
   return {.name = "dyngen",
-          .usage = "dyngen FILE [ne|le] [text|latex|system FILE.t|motion FILE.t|cpp FILE.cpp] | "
-                   "dyngen ritz N [horizontal] [text|latex|system FILE.t|motion FILE.t]",
+          .usage = "dyngen FILE [ne|le] [text|latex|system FILE.t|motion FILE.t [cholesky|inverse]|cpp FILE.cpp] | "
+                   "dyngen ritz N [horizontal] [text|latex|system FILE.t|motion FILE.t [cholesky|inverse]]",
           .summary = "derive an arm's M(q) and Q(q, q') symbolically from a table whose entries may "
                      "be names, or the Ritz-Kantorovitch flexible link of order N",
           .run = &run};

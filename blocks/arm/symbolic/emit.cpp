@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <sstream>
+#include <vector>
 
 namespace clyde::blocks::arm::symbolic {
 
@@ -49,8 +50,67 @@ namespace {
 
 enum class Shape { MQ, Motion };
 
+// q'' = M^-1 (tau - Q) with M^-1 = adj(M) / det(M) in the names of M's
+// entries (M symmetric: Mij for i >= j), each cofactor expanded.
+void write_inverse_solve(std::ostream& out, int n) {
+  GiNaC::matrix m(static_cast<unsigned>(n), static_cast<unsigned>(n));
+  std::vector<GiNaC::symbol> names;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j <= i; ++j) {
+      names.emplace_back("M" + idx(i) + idx(j));
+      m(static_cast<unsigned>(i), static_cast<unsigned>(j)) = names.back();
+      m(static_cast<unsigned>(j), static_cast<unsigned>(i)) = names.back();
+    }
+  const GiNaC::ex det = m.determinant().expand();
+  out << "\" q'' = M^-1 (tau - Q), M^-1 = adj(M) / det(M) (Cramer's rule)\n";
+  out << "detM = " << format(compact(det, n), Style::System) << '\n';
+  const GiNaC::matrix inverse = m.inverse();
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j <= i; ++j) {
+      // adj(M)_ij = det(M) (M^-1)_ij, a polynomial in the entries.
+      const GiNaC::ex adj = GiNaC::normal(inverse(static_cast<unsigned>(i), static_cast<unsigned>(j)) * det).expand();
+      out << "MM" << idx(i) << idx(j) << " = (" << format(compact(adj, n), Style::System) << ")/detM\n";
+    }
+  for (int i = 0; i < n; ++i) {
+    out << "dthetadot" << idx(i) << " = ";
+    for (int j = 0; j < n; ++j)
+      out << (j ? " + " : "") << "MM" << idx(std::max(i, j)) << idx(std::min(i, j)) << "*(tau" << idx(j)
+          << "-Q" << idx(j) << ")";
+    out << '\n';
+  }
+}
+
+// q'' = M^-1 (tau - Q) by a Cholesky factorisation written out.
+void write_cholesky_solve(std::ostream& out, int n) {
+  // M = L L' (M is symmetric positive definite), then L y = tau - Q and
+  // L' q'' = y; entries of L below the diagonal only.
+  out << "\" q'' = M^-1 (tau - Q): M = L L' (Cholesky), L y = tau - Q, L' q'' = y\n";
+  auto L = [&](int i, int j) { return "L" + idx(i) + idx(j); };
+  auto M = [&](int i, int j) { return "M" + idx(std::max(i, j)) + idx(std::min(i, j)); };
+  for (int j = 0; j < n; ++j) {
+    out << L(j, j) << " = sqrt(" << M(j, j);
+    for (int k = 0; k < j; ++k) out << "-" << L(j, k) << "^2";
+    out << ")\n";
+    for (int i = j + 1; i < n; ++i) {
+      out << L(i, j) << " = (" << M(i, j);
+      for (int k = 0; k < j; ++k) out << "-" << L(i, k) << "*" << L(j, k);
+      out << ")/" << L(j, j) << '\n';
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    out << 'y' << idx(i) << " = (tau" << idx(i) << "-Q" << idx(i);
+    for (int k = 0; k < i; ++k) out << "-" << L(i, k) << "*y" << idx(k);
+    out << ")/" << L(i, i) << '\n';
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    out << "dthetadot" << idx(i) << " = (y" << idx(i);
+    for (int k = i + 1; k < n; ++k) out << "-" << L(k, i) << "*dthetadot" << idx(k);
+    out << ")/" << L(i, i) << '\n';
+  }
+}
+
 std::string write(const SymChain& chain, const Dynamics& d, Method method, const std::string& name,
-                  const std::string& source, std::ostream& out, Shape shape) {
+                  const std::string& source, std::ostream& out, Shape shape, Solve solve) {
   std::string missing;
   for (const GiNaC::symbol& p : chain.parameters)
     if (!chain.values.count(p.get_name())) missing += (missing.empty() ? "" : ", ") + p.get_name();
@@ -68,6 +128,8 @@ std::string write(const SymChain& chain, const Dynamics& d, Method method, const
                                         "r" + idx(i), "y" + idx(i)};
       for (int j = 0; j < n; ++j) taken.push_back("l" + idx(i) + idx(j));
       for (int j = 0; j < n; ++j) taken.push_back("m" + idx(i) + idx(j));
+      for (int j = 0; j < n; ++j) taken.push_back("mm" + idx(i) + idx(j));
+      taken.push_back("detm");
       for (const std::string& t : taken)
         if (low == t)
           return "the table's symbol " + p.get_name() +
@@ -113,31 +175,10 @@ std::string write(const SymChain& chain, const Dynamics& d, Method method, const
     out << p.get_name() << ": " << v.str() << '\n';
   }
   if (shape == Shape::Motion) {
-    // M = L L' (M is symmetric positive definite), then L y = tau - Q and
-    // L' q'' = y; entries of L below the diagonal only.
-    out << "\" q'' = M^-1 (tau - Q): M = L L' (Cholesky), L y = tau - Q, L' q'' = y\n";
-    auto L = [&](int i, int j) { return "L" + idx(i) + idx(j); };
-    auto M = [&](int i, int j) { return "M" + idx(std::max(i, j)) + idx(std::min(i, j)); };
-    for (int j = 0; j < n; ++j) {
-      out << L(j, j) << " = sqrt(" << M(j, j);
-      for (int k = 0; k < j; ++k) out << "-" << L(j, k) << "^2";
-      out << ")\n";
-      for (int i = j + 1; i < n; ++i) {
-        out << L(i, j) << " = (" << M(i, j);
-        for (int k = 0; k < j; ++k) out << "-" << L(i, k) << "*" << L(j, k);
-        out << ")/" << L(j, j) << '\n';
-      }
-    }
-    for (int i = 0; i < n; ++i) {
-      out << 'y' << idx(i) << " = (tau" << idx(i) << "-Q" << idx(i);
-      for (int k = 0; k < i; ++k) out << "-" << L(i, k) << "*y" << idx(k);
-      out << ")/" << L(i, i) << '\n';
-    }
-    for (int i = n - 1; i >= 0; --i) {
-      out << "dthetadot" << idx(i) << " = (y" << idx(i);
-      for (int k = i + 1; k < n; ++k) out << "-" << L(k, i) << "*dthetadot" << idx(k);
-      out << ")/" << L(i, i) << '\n';
-    }
+    if (solve == Solve::Inverse)
+      write_inverse_solve(out, n);
+    else
+      write_cholesky_solve(out, n);
     for (int i = 0; i < n; ++i) out << "dtheta" << idx(i) << " = thetadot" << idx(i) << '\n';
     out << "\" the torques' defaults and the initial state\n";
     for (int i = 0; i < n; ++i) out << "tau" << idx(i) << ": 0\n";
@@ -154,13 +195,13 @@ std::string write(const SymChain& chain, const Dynamics& d, Method method, const
 
 std::string write_system(const SymChain& chain, const Dynamics& d, Method method,
                          const std::string& name, const std::string& source, std::ostream& out) {
-  return write(chain, d, method, name, source, out, Shape::MQ);
+  return write(chain, d, method, name, source, out, Shape::MQ, Solve::Cholesky);
 }
 
 std::string write_motion_system(const SymChain& chain, const Dynamics& d, Method method,
                                 const std::string& name, const std::string& source,
-                                std::ostream& out) {
-  return write(chain, d, method, name, source, out, Shape::Motion);
+                                std::ostream& out, Solve solve) {
+  return write(chain, d, method, name, source, out, Shape::Motion, solve);
 }
 
 }  // namespace clyde::blocks::arm::symbolic

@@ -20,12 +20,24 @@ void write_entries(const Dynamics& d, Method method, Style style, std::ostream& 
 std::string write_system(const SymChain& chain, const Dynamics& d, Method method,
                          const std::string& name, const std::string& source, std::ostream& out);
 
+// How the motion system solves M q'' = tau - Q for q''.
+enum class Solve {
+  // Numerically at every evaluation: a Cholesky factorisation written out
+  // as assignments (L_ij, then the two triangular solves); no symbolic
+  // inverse is formed, and it serves any number of joints.
+  Cholesky,
+  // Symbolically, once, here: M^-1 = adj(M) / det(M) in the entries of M
+  // (Cramer's rule by GiNaC, as the thesis's MQValue gives MMij), then
+  // q'' = M^-1 (tau - Q). The cofactors grow as (n-1)!, so up to 4 joints.
+  Inverse,
+};
+inline constexpr int kMaxInverseJoints = 4;
+
 // The system that integrates q'' itself: STATE theta_i thetadot_i, INPUT
-// tau_i (default 0), M and Q as above, and q'' = M^-1 (tau - Q) by a
-// Cholesky factorisation written out as assignments (L_ij, then the two
-// triangular solves), so no symbolic inverse is formed.
+// tau_i (default 0), M and Q as above, and q'' = M^-1 (tau - Q) solved as
+// `solve` says.
 std::string write_motion_system(const SymChain& chain, const Dynamics& d, Method method,
                                 const std::string& name, const std::string& source,
-                                std::ostream& out);
+                                std::ostream& out, Solve solve = Solve::Cholesky);
 
 }  // namespace clyde::blocks::arm::symbolic
