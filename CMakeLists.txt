@@ -27,6 +27,10 @@ endif()
 if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   # Spirit X3 grammars mix >> (sequence) and > (expectation) as designed.
   add_compile_options(-Wno-overloaded-shift-op-parentheses)
+  # GCC's per-function switches ([[gnu::optimize(...)]] on the tape's
+  # evaluator and the small Schur solve) are tuning only; Clang, which
+  # builds the fuzz targets, ignores them.
+  add_compile_options(-Wno-unknown-attributes)
 endif()
 if(CLYDE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
