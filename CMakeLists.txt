@@ -13,7 +13,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(CLYDE_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
-option(CLYDE_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+option(CLYDE_FUZZ "Build the libFuzzer targets, sanitised (clang only)" OFF)
 option(CLYDE_TESTS "Build the tests" ON)
 option(CLYDE_BENCH "Build the benchmarks" ON)
 option(CLYDE_PYTHON "Build the Python module (when pybind11 is found)" ON)
@@ -31,16 +31,20 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   # evaluator and the small Schur solve) are tuning only; Clang, which
   # builds the fuzz targets, ignores them.
   add_compile_options(-Wno-unknown-attributes)
+  # Some tests silence GCC-only warnings (-Wrestrict, -Wmaybe-uninitialized)
+  # by pragma; Clang does not know them.
+  add_compile_options(-Wno-unknown-warning-option)
 endif()
-if(CLYDE_SANITIZE)
+# Fuzzing is sanitised too. Its coverage counters go into every object, but
+# only the fuzz targets link libFuzzer (-fsanitize=fuzzer), so the same
+# build runs the tests (scripts/test).
+if(CLYDE_SANITIZE OR CLYDE_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(CLYDE_FUZZ)
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined
-                      -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # The Python module (interpreter/python) is Debian's Python's: a shared

@@ -283,7 +283,8 @@ foreach(probe IN ITEMS compile_sees_its_own compile_cannot_see_session)
   set_tests_properties(layering.${probe} PROPERTIES LABELS layering)
 endforeach()
 set_tests_properties(layering.compile_cannot_see_session PROPERTIES
-  PASS_REGULAR_EXPRESSION "interpreter/session/session.hpp: No such file")
+  # GCC's words, then Clang's (the sanitised build)
+  PASS_REGULAR_EXPRESSION "interpreter/session/session.hpp: No such file;interpreter/session/session.hpp' file not found")
 
 # The Python package against Debian's Python (docs/python.md): the session
 # by unittest, docs/python.md's examples by doctest, and the sweeps on a

@@ -11,6 +11,7 @@
 
 #include "blocks/arm/dynamics.hpp"
 #include "blocks/arm/thesis.hpp"
+#include "tests/support/draws.hpp"
 #include "tests/support/three_link.hpp"
 
 namespace clyde::blocks::arm {
@@ -72,7 +73,8 @@ TEST(ClosedForm, TwoLinkPointMassesEqualEqs2_22And2_23) {
     Eigen::VectorXd q_bias(2), qdd(2), tau(2);
     double worst_m = 0, worst_q = 0, worst_fd = 0;
     for (int k = 0; k < 1000; ++k) {
-      const Eigen::Vector2d th(angle(rng), angle(rng)), thd(rate(rng), rate(rng));
+      const Eigen::Vector2d th = clyde::test::draws<2>(angle, rng);
+      const Eigen::Vector2d thd = clyde::test::draws<2>(rate, rng);
       const TwoLinkMQ want = craig(m1, m2, l1, l2, g, th, thd);
       mass_matrix(*chain, ws, th, m);
       bias(*chain, ws, th, thd, q_bias);
@@ -82,7 +84,7 @@ TEST(ClosedForm, TwoLinkPointMassesEqualEqs2_22And2_23) {
       ASSERT_LE(rel(q_bias, want.q), 1e-12) << "th = " << th.transpose()
                                             << ", thd = " << thd.transpose();
       // And the forward dynamics solve eq. 2-14 for the accelerations.
-      tau = Eigen::Vector2d(rate(rng), rate(rng));
+      tau = clyde::test::draws<2>(rate, rng);
       forward_dynamics(*chain, ws, th, thd, tau, qdd);
       const Eigen::Vector2d want_qdd = want.m.ldlt().solve(tau - want.q);
       worst_fd = std::max(worst_fd, rel(qdd, want_qdd));
@@ -126,8 +128,8 @@ TEST(ClosedForm, ThesisThreeLinkEqualsNewtonEulerAndListing) {
     std::uniform_real_distribution<double> angle(-kPi, kPi), rate(-3, 3);
     double worst_ne = 0, worst_listing = 0;
     for (int k = 0; k < 1000; ++k) {
-      const Eigen::Vector3d q(angle(rng), angle(rng), angle(rng));
-      const Eigen::Vector3d qd(rate(rng), rate(rng), rate(rng));
+      const Eigen::Vector3d q = clyde::test::draws<3>(angle, rng);
+      const Eigen::Vector3d qd = clyde::test::draws<3>(rate, rng);
       mass_matrix(chain, ws, q, m);
       bias(chain, ws, q, qd, q_bias);
       const Eigen::Matrix3d m_ne = clyde::test::newton_euler_M(p, q);
@@ -153,8 +155,8 @@ TEST(ClosedForm, ThesisThreeLinkEnergyEqualsOracle) {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> angle(-kPi, kPi), rate(-3, 3);
   for (int k = 0; k < 200; ++k) {
-    const Eigen::Vector3d q(angle(rng), angle(rng), angle(rng));
-    const Eigen::Vector3d qd(rate(rng), rate(rng), rate(rng));
+    const Eigen::Vector3d q = clyde::test::draws<3>(angle, rng);
+    const Eigen::Vector3d qd = clyde::test::draws<3>(rate, rng);
     const double want = clyde::test::energy(p, q, qd);
     EXPECT_NEAR(energy(chain, ws, q, qd), want, 1e-12 * std::abs(want) + 1e-14);
   }

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/draws.hpp"
 #include "tests/support/three_link.hpp"
 
 namespace clyde::test {
@@ -56,8 +57,8 @@ std::vector<State> random_states(int count, unsigned seed) {
   std::uniform_real_distribution<double> angle(-kPi, kPi), rate(-3.0, 3.0);
   std::vector<State> states(count);
   for (State& s : states) {
-    s.q = Vec3(angle(rng), angle(rng), angle(rng));
-    s.qd = Vec3(rate(rng), rate(rng), rate(rng));
+    s.q = draws<3>(angle, rng);
+    s.qd = draws<3>(rate, rng);
   }
   return states;
 }
@@ -112,7 +113,7 @@ TEST(ThreeLink, NewtonEulerIsConsistentWithEnergy) {
     std::mt19937_64 rng(99);
     std::uniform_real_distribution<double> acc(-5.0, 5.0);
     for (const State& s : random_states(200, 11)) {
-      const Vec3 qdd(acc(rng), acc(rng), acc(rng));
+      const Vec3 qdd = draws<3>(acc, rng);
       const Mat3 m = newton_euler_M(p, s.q);
       const Vec3 tau = newton_euler_torque(p, s.q, s.qd, qdd);
       const Vec3 expected = m * qdd + newton_euler_Q(p, s.q, s.qd);
@@ -138,7 +139,15 @@ TEST(ThreeLink, HandCodedRhsEqualsListing) {
       const Vec3 acc = listing.Minv * (Vec3(torque[0], torque[1], torque[2]) - listing.Q);
       for (int i = 0; i < 3; ++i) EXPECT_EQ(ydot[i], y[3 + i]);
       const Vec3 got(ydot[3], ydot[4], ydot[5]);
-      EXPECT_LE((got - acc).norm(), 1e-12 * acc.norm()) << name;
+      // Within M's condition number of rounding: the two solve differently
+      // (the listing's inverse, the hand code's determinant), so where M is
+      // nearly singular they differ by its condition times the rounding,
+      // which each compiler does its own way (the sanitised build is Clang).
+      const double condition =
+          listing.M.cwiseAbs().rowwise().sum().maxCoeff() *
+          listing.Minv.cwiseAbs().rowwise().sum().maxCoeff();
+      EXPECT_LE((got - acc).norm(), 1e-15 * condition * acc.norm())
+          << name << ", condition " << condition;
     }
   }
 }
