@@ -212,12 +212,20 @@ void BM_ParThenSimu(benchmark::State& st) {
 }
 BENCHMARK(BM_ParThenSimu)->Unit(benchmark::kMillisecond);
 
-// Collects real time per iteration to print the ratios.
+// Collects the real time per iteration to print the ratios: of each
+// benchmark's fastest repetition, the one least disturbed by the rest of a
+// shared machine. On a noisy host: --benchmark_repetitions=30
+// --benchmark_enable_random_interleaving=true (the repetitions of the cases
+// alternate, so a slow spell falls on all of them).
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& r : runs)
-      if (r.run_type == Run::RT_Iteration) times[r.benchmark_name()] = r.GetAdjustedRealTime();
+    for (const Run& r : runs) {
+      if (r.run_type != Run::RT_Iteration) continue;
+      const std::string name = r.run_name.str();
+      const double t = r.GetAdjustedRealTime();
+      if (!times.count(name) || t < times[name]) times[name] = t;
+    }
     ConsoleReporter::ReportRuns(runs);
   }
   std::map<std::string, double> times;

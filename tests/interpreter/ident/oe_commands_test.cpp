@@ -14,6 +14,22 @@
 namespace clyde::test {
 namespace {
 
+// Whether this is the sanitised build (scripts/test's second run), where
+// the motor's Monte Carlo fits a few sets, for memory and undefined
+// behaviour, instead of the 50 its statistics need (which take two minutes
+// there, and run in the Release build).
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+#else
+constexpr bool kSanitized = false;
+#endif
+
 // dsc1 holding dcmotor at a square demand of +-2 rad, period 4 s (thesis
 // section 6.2.3's test at Kp = 100), and the motor alone replaying the
 // recorded control signal.
@@ -122,7 +138,7 @@ TEST_F(IdentOe, MotorIntervalsHoldTheTruthAsOftenAsTheySay) {
   const double truth[] = {0.8, 3, 0.5, 26, 10};
   std::mt19937 rng(61);
   std::normal_distribution<double> noise(0, 0.01);
-  const int sets = 50;
+  const int sets = kSanitized ? 3 : 50;
   int inside[5] = {0, 0, 0, 0, 0};
   double sum_se[5] = {0, 0, 0, 0, 0}, sum_sq[5] = {0, 0, 0, 0, 0};
   for (int s = 0; s < sets; ++s) {
@@ -142,6 +158,7 @@ TEST_F(IdentOe, MotorIntervalsHoldTheTruthAsOftenAsTheySay) {
     std::printf("%d: rms error %.3g, mean standard error %.3g\n", j, std::sqrt(sum_sq[j] / sets), sum_se[j] / sets);
   std::printf("95 %% intervals holding the truth: a0 %d, a1 %d, a2 %d, f1 %d, f2 %d of %d\n", inside[0],
               inside[1], inside[2], inside[3], inside[4], sets);
+  if (kSanitized) GTEST_SKIP() << "the statistics of 50 sets are checked in the Release build";
   for (int j = 0; j < 5; ++j) {
     EXPECT_GE(inside[j], 45) << j;
     const double ratio = std::sqrt(sum_sq[j] / sets) / (sum_se[j] / sets);
