@@ -29,7 +29,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   add_compile_options(-Wno-overloaded-shift-op-parentheses)
   # GCC's per-function switches ([[gnu::optimize(...)]] on the tape's
   # evaluator and the small Schur solve) are tuning only; Clang, which
-  # builds the fuzz targets, ignores them.
+  # builds the sanitised configuration, ignores them.
   add_compile_options(-Wno-unknown-attributes)
   # Some tests silence GCC-only warnings (-Wrestrict, -Wmaybe-uninitialized)
   # by pragma; Clang does not know them.
