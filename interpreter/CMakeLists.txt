@@ -22,6 +22,27 @@ clyde_room(clyde_ops ${I}/ops SOURCES ops/ops.cpp ops/builtins.cpp ops/const_eva
 clyde_room(clyde_check ${I}/check SOURCES check/variable_role.cpp check/checked_system.cpp
            PUBLIC clyde_lang clyde_ops clyde_system PRIVATE clyde_text)
 
+# Native code for tapes: LLVM compiles a tape that has run often enough. LLVM
+# is in a module of its own, loaded by the first compilation, so a process
+# that compiles nothing does not map LLVM's 100 MB library (about 20 ms).
+find_path(CLYDE_LLVM_INCLUDE llvm-c/LLJIT.h PATHS /usr/lib/llvm-14/include NO_DEFAULT_PATH)
+find_library(CLYDE_LLVM_LIBRARY NAMES LLVM-14 PATHS /usr/lib/llvm-14/lib NO_DEFAULT_PATH)
+clyde_room(clyde_jit ${I}/jit SOURCES jit/native_code.cpp PUBLIC clyde_ops PRIVATE ${CMAKE_DL_LIBS})
+if(CLYDE_LLVM_INCLUDE AND CLYDE_LLVM_LIBRARY)
+  add_library(clyde_jit_llvm MODULE jit/llvm_module.cpp)
+  target_include_directories(clyde_jit_llvm SYSTEM PRIVATE ${CLYDE_LLVM_INCLUDE})
+  target_include_directories(clyde_jit_llvm PRIVATE
+                             $<TARGET_PROPERTY:clyde_jit,INTERFACE_INCLUDE_DIRECTORIES>
+                             $<TARGET_PROPERTY:clyde_ops,INTERFACE_INCLUDE_DIRECTORIES>)
+  target_link_libraries(clyde_jit_llvm PRIVATE ${CLYDE_LLVM_LIBRARY})
+  set_target_properties(clyde_jit_llvm PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+  add_dependencies(clyde_jit clyde_jit_llvm)
+  target_compile_definitions(clyde_jit PRIVATE CLYDE_JIT_MODULE="$<TARGET_FILE:clyde_jit_llvm>")
+else()
+  message(STATUS "LLVM 14 (llvm-14-dev) not found: tapes are only interpreted")
+  target_compile_definitions(clyde_jit PRIVATE CLYDE_JIT_MODULE="")
+endif()
+
 # Checked systems -> one model: wiring, global sorting, tapes.
 clyde_room(clyde_compile ${I}/compile
            SOURCES compile/tape.cpp compile/compiler.cpp compile/sorter.cpp compile/model.cpp
@@ -30,7 +51,7 @@ clyde_room(clyde_compile ${I}/compile
                    compile/rhs_marking.cpp compile/tapes.cpp compile/whens.cpp
                    compile/model_io.cpp compile/dual_tape.cpp compile/block_events.cpp
                    compile/model_clone.cpp
-           PUBLIC clyde_check clyde_ops clyde_system PRIVATE clyde_text)
+           PUBLIC clyde_check clyde_ops clyde_system clyde_jit PRIVATE clyde_text)
 
 # ODE solvers behind one interface: SUNDIALS (CVODES, ARKODE), fixed-step RK;
 # CVODES' forward sensitivities.

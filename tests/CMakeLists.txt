@@ -28,6 +28,7 @@ clyde_test_folder(text interpreter/text clyde_text)
 clyde_test_folder(system interpreter/system clyde_session)
 clyde_test_folder(check interpreter/check clyde_session)
 clyde_test_folder(compile interpreter/compile clyde_session)
+clyde_test_folder(jit interpreter/jit clyde_session clyde_blocks)
 clyde_test_folder(solvers interpreter/solvers clyde_solvers sundials_serial)
 clyde_test_folder(run interpreter/run clyde_session clyde_blocks)
 clyde_test_folder(plot interpreter/plot clyde_plot)
@@ -46,6 +47,11 @@ foreach(golden IN LISTS e2e_goldens)
   add_test(NAME e2e.${name}
            COMMAND golden_runner $<TARGET_FILE:clyde> ${CMAKE_CURRENT_SOURCE_DIR}/e2e/cases ${name})
   set_tests_properties(e2e.${name} PROPERTIES LABELS e2e)
+  # Again with every tape compiled by the JIT at its first run: the same
+  # golden output, bit for bit.
+  add_test(NAME e2e_jit.${name}
+           COMMAND golden_runner $<TARGET_FILE:clyde> ${CMAKE_CURRENT_SOURCE_DIR}/e2e/cases ${name})
+  set_tests_properties(e2e_jit.${name} PROPERTIES LABELS e2e ENVIRONMENT CLYDE_JIT=now)
 endforeach()
 # Linear analysis against scipy.signal (Debian's python3-scipy); skipped
 # with a message when scipy cannot be imported.
@@ -131,7 +137,9 @@ if(CLYDE_BENCH)
   # (callgrind) in bench.rhs_instructions, which fails above 2.3 (the listings
   # got 1.47 times faster with the tape's threaded dispatch, and again with
   # direct threading and more fused pairs, to 1511 instructions against the
-  # block's 3215, 2.13; the block did not change) and 1.05.
+  # block's 3215, 2.13; the block did not change) and 1.05. The tape
+  # interpreted (CLYDE_JIT=off): the JIT's figures are in
+  # bench.three_link_instructions.
   add_executable(arm_rhs_bench bench/arm_rhs_bench.cpp blocks/support/random_chain.cpp)
   target_link_libraries(arm_rhs_bench PRIVATE clyde_session clyde_blocks clyde_test_tree
                         benchmark::benchmark)
@@ -141,7 +149,8 @@ if(CLYDE_BENCH)
   add_test(NAME bench.rhs_instructions
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/bench/rhs_instructions.sh
                    $<TARGET_FILE:arm_rhs_bench> 2.3 1.05)
-  set_tests_properties(bench.rhs_instructions PROPERTIES LABELS bench SKIP_RETURN_CODE 77)
+  set_tests_properties(bench.rhs_instructions PROPERTIES LABELS bench SKIP_RETURN_CODE 77
+                       ENVIRONMENT CLYDE_JIT=off)
   # ident's least squares on 2048 and 8192 samples against the QR alone.
   add_executable(ident_bench bench/ident_bench.cpp)
   target_link_libraries(ident_bench PRIVATE clyde_ident clyde_test_tree benchmark::benchmark)
@@ -168,10 +177,12 @@ if(CLYDE_BENCH)
   add_test(NAME bench.jacobian_instructions
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/bench/jacobian_instructions.sh
                    $<TARGET_FILE:three_link_bench> $<TARGET_FILE:beam_bench> 1.25 1.1 0.5)
-  set_tests_properties(bench.jacobian_instructions PROPERTIES LABELS bench SKIP_RETURN_CODE 77)
+  set_tests_properties(bench.jacobian_instructions PROPERTIES LABELS bench SKIP_RETURN_CODE 77
+                       ENVIRONMENT CLYDE_JIT=off)
   # The parsed three-link arm against the hand-coded one, per right-hand side
   # and per whole BDF run, in instructions (callgrind); fails above 1.0
-  # (whole runs: issue 10's target).
+  # (whole runs: issue 10's target), with the parsed tape compiled by the
+  # JIT (and reported interpreted too).
   add_test(NAME bench.three_link_instructions
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/bench/three_link_instructions.sh
                    $<TARGET_FILE:three_link_bench> 1.0)
@@ -182,7 +193,8 @@ if(CLYDE_BENCH)
   add_test(NAME bench.dyngen_three_link
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/bench/dyngen_three_link.sh
                    $<TARGET_FILE:three_link_bench> 1.0)
-  set_tests_properties(bench.dyngen_three_link PROPERTIES LABELS bench SKIP_RETURN_CODE 77)
+  set_tests_properties(bench.dyngen_three_link PROPERTIES LABELS bench SKIP_RETURN_CODE 77
+                       ENVIRONMENT CLYDE_JIT=off)
   # A 300-point Bode of a linearised model of order 200 against a fresh LU
   # a frequency.
   add_executable(bode_bench bench/bode_bench.cpp)

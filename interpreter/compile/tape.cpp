@@ -3,8 +3,10 @@
 #include "interpreter/system/block.hpp"
 
 #include <cmath>
+#include <exception>
 #include <sstream>
 #include <type_traits>
+#include <utility>
 
 namespace clyde::interp {
 namespace {
@@ -102,6 +104,25 @@ op_Count:  // the end mark of a sealed tape; elsewhere nothing
 #undef CLYDE_TAPE_NEXT
 #undef CLYDE_TAPE_DISPATCH
 
+// What native code calls for Op::Call. An exception must not cross the
+// compiled frames: it waits here until the native run returns.
+thread_local std::exception_ptr block_failure;
+void call_block(const void* context, double* s, uint32_t c) {
+  try {
+    const BlockCall& call = (*static_cast<const Tape*>(context)->calls)[c];
+    BlockValues values(s, call.slots);
+    call.block->evaluate(call.unit, values);
+  } catch (...) {
+    if (!block_failure) block_failure = std::current_exception();
+  }
+}
+
+void run_native(jit::TapeFn f, const Tape& tape, double* slots, const double* modes) {
+  f(slots, modes, &tape);
+  if (block_failure) [[unlikely]]
+    std::rethrow_exception(std::exchange(block_failure, nullptr));
+}
+
 }  // namespace
 
 void Tape::seal() {
@@ -115,13 +136,30 @@ void Tape::seal() {
     threaded_.push_back({labels[static_cast<size_t>(in.op)], in.dst, in.a, in.b, in.c});
   threaded_bytes_ = reinterpret_cast<const char*>(code.data() + code.size()) -
                     reinterpret_cast<const char*>(code.data());
+  tier_.reset(code.size());
 }
 
 void run(const Tape& tape, double* slots, const double* modes) {
-  if (const Tape::Threaded* in = tape.threaded())
+  if (const Tape::Threaded* in = tape.threaded()) {
+    const jit::Tier& tier = tape.tier();
+    if (jit::TapeFn f = tier.native()) return run_native(f, tape, slots, modes);
+    if (tier.count()) [[unlikely]] {
+      tier.compile(tape.code, &call_block);
+      if (jit::TapeFn f = tier.native()) return run_native(f, tape, slots, modes);
+    }
     execute<false, true>(tape, in, slots, modes, nullptr, nullptr);
-  else
+  } else
     execute<false, false>(tape, tape.code.data(), slots, modes, nullptr, nullptr);
+}
+
+bool compile_native(const Tape& tape, std::string* why) {
+  if (!tape.threaded()) {
+    if (why) *why = "the tape is not sealed";
+    return false;
+  }
+  tape.tier().compile(tape.code, &call_block);
+  if (why) *why = tape.tier().failure();
+  return tape.tier().native() != nullptr;
 }
 
 void run_updating(const Tape& tape, double* slots, double* modes, const double* forced) {

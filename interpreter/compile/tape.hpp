@@ -8,15 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "interpreter/jit/native_code.hpp"
+#include "interpreter/ops/instr.hpp"
 #include "interpreter/ops/ops.hpp"
 
 namespace clyde::interp {
-
-struct Instr {
-  Op op;
-  uint32_t dst;
-  uint32_t a, b, c;  // operand slots; for locked operations c is the mode index
-};
 
 // A discontinuous operation whose branch is locked between solver events.
 // Its value changes only when the solver has located, by root finding, the
@@ -53,7 +49,9 @@ struct Tape {
   // executes without testing for the end at every instruction. The compiler
   // seals what it finishes; code changed afterwards must be sealed again
   // (a tape never sealed, or whose code has grown or shrunk since, runs its
-  // code as it is, counting).
+  // code as it is, counting). Sealing also starts the native tier afresh: a
+  // sealed tape is compiled to machine code once it has run often enough
+  // (jit/native_code.hpp) and then runs that.
   void seal();
   // The sealed copy if it is one of the present code, else nullptr.
   const Instr* sealed() const {
@@ -75,15 +73,23 @@ struct Tape {
                        reinterpret_cast<const char*>(code.data());
     return !threaded_.empty() && bytes == threaded_bytes_ ? threaded_.data() : nullptr;
   }
+  // The native tier of the sealed code (used while threaded() is).
+  const jit::Tier& tier() const { return tier_; }
 
  private:
   std::vector<Instr> sealed_;
   std::vector<Threaded> threaded_;
   std::ptrdiff_t threaded_bytes_ = 0;  // of the code threaded_ copies
+  jit::Tier tier_;
 };
 
 // Evaluates with every mode locked at its current value.
 void run(const Tape& tape, double* slots, const double* modes);
+
+// Compiles a sealed tape to native code now, whatever CLYDE_JIT says, so
+// that run() runs that from here on. False, with the reason in `why`, when
+// the tape is not sealed or cannot be compiled (then it stays interpreted).
+bool compile_native(const Tape& tape, std::string* why = nullptr);
 
 // Evaluates afresh, writing each mode's value from its operands, or from
 // `forced` where forced[i] is not NaN (after a root crossing the operands sit

@@ -155,14 +155,4 @@ inline Dual<N> atan2(const Dual<N>& a, const Dual<N>& b) {
   for (int i = 0; i < N; ++i) r.d[i] = (b.v * a.d[i] - a.v * b.d[i]) / r2;
   return r;
 }
-// The operand that is the result (as std::fmin: a NaN operand gives way).
-template <int N>
-inline Dual<N> fmin(const Dual<N>& a, const Dual<N>& b) {
-  return std::isnan(b.v) || a.v <= b.v ? a : b;
-}
-template <int N>
-inline Dual<N> fmax(const Dual<N>& a, const Dual<N>& b) {
-  return std::isnan(b.v) || a.v >= b.v ? a : b;
-}
-
 }  // namespace clyde::interp::ad

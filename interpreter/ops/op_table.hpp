@@ -2,7 +2,9 @@
 // Op, op_name, each operation's operand count, apply() (ops.hpp), the locked
 // variants and the tape's dispatch (compile/tape.cpp) are all expanded from
 // these rows, so adding an operation is adding a row (and, for a SPECIAL
-// row, its case in the tape, which the compiler then demands).
+// row, its case in the tape, which the compiler then demands), and its case
+// in the JIT's emitter (jit/llvm_module.cpp: a tape with an operation it
+// does not know stays interpreted, and tests/interpreter/jit fails).
 //
 // PLAIN(Name, "name", operands, value)
 //   `value` is an expression of the operand values a, b, c.
@@ -14,7 +16,8 @@
 //   result from the mode m and the operands; `roots` is the number of root
 //   functions that watch for the switch (compile/tape.cpp mode_roots).
 //
-// The helpers the expressions use (truth, sign_of, mod_of) are in ops.hpp.
+// The helpers the expressions use (truth, sign_of, mod_of, min_of, max_of)
+// are in ops.hpp.
 // The expressions call functions unqualified (`sin(a)`, not `std::sin(a)`)
 // and the helpers are templates, so that the same rows evaluate doubles
 // (with `using std::sin` and the others in scope, CLYDE_OPS_USING) and the
@@ -52,8 +55,8 @@
   PLAIN(Floor, "floor", 1, floor(a))                                   \
   /* functions of two arguments */                                          \
   PLAIN(Atan2, "atan2", 2, atan2(a, b))                                \
-  PLAIN(Min, "min", 2, fmin(a, b))                                     \
-  PLAIN(Max, "max", 2, fmax(a, b))                                     \
+  PLAIN(Min, "min", 2, min_of(a, b))                                        \
+  PLAIN(Max, "max", 2, max_of(a, b))                                        \
   PLAIN(Mod, "mod", 2, mod_of(a, b))                                        \
   /* relations and logic: 1 for true, 0 for false; any non-zero is true */  \
   PLAIN(Lt, "lt", 2, truth(a < b))                                          \
@@ -100,5 +103,4 @@
 #define CLYDE_OPS_USING                                                     \
   using std::pow, std::sin, std::cos, std::tan, std::asin, std::acos,       \
       std::atan, std::sinh, std::cosh, std::tanh, std::exp, std::log,       \
-      std::log10, std::sqrt, std::fabs, std::floor, std::atan2, std::fmin,  \
-      std::fmax
+      std::log10, std::sqrt, std::fabs, std::floor, std::atan2

@@ -81,6 +81,16 @@ T mod_of(const T& a, const T& b) {
   return b == 0 ? a : a - b * floor(a / b);
 }
 inline double truth(bool b) { return b ? 1.0 : 0.0; }
+// min(a, b) and max(a, b) as C's fmin and fmax (a NaN operand gives way),
+// and a of two equal operands (0 and -0 compare equal). fmin leaves that
+// zero's sign to the implementation, and GCC's inline expansion and the C
+// library's differ, so it is said here, once, for the tape, its JIT,
+// constant evaluation and dual numbers (whose derivative is the chosen
+// operand's).
+template <typename T>
+T min_of(const T& a, const T& b) { return b != b || a <= b ? a : b; }
+template <typename T>
+T max_of(const T& a, const T& b) { return b != b || a >= b ? a : b; }
 
 // The plain (unlocked) value of an operation; NaN for the special ones.
 inline double apply(Op op, double a, double b = 0, double c = 0) {

@@ -23,14 +23,22 @@ namespace {
 
 using namespace clyde;
 
+// The thesis listings' arm, its right-hand side's tape interpreted (main()
+// sets CLYDE_JIT=off unless the environment says otherwise), or compiled by
+// the JIT (`native`).
 struct Arm {
   std::ostringstream out, err;
   interp::Session session{out, err};
   interp::RunState state;
-  Arm() {
+  explicit Arm(bool native = false) {
     setenv("CLYDE_PATH", CLYDE_SOURCE_DIR "/scripts/thesis", 1);
     if (!session.run_line("thesis_arm 0.5", "bench", 1)) {
       std::cerr << err.str();
+      std::abort();
+    }
+    std::string why;
+    if (native && !interp::compile_native(session.model()->rhs(), &why)) {
+      std::cerr << "the JIT: " << why << '\n';
       std::abort();
     }
     interp::prepare_run(*session.model(), state, session.parameters(), session.initial_values(), 0);
@@ -39,6 +47,11 @@ struct Arm {
 
 Arm& arm() {
   static Arm a;
+  return a;
+}
+
+Arm& arm_native() {
+  static Arm a(true);
   return a;
 }
 
@@ -64,15 +77,33 @@ Generated& generated() {
 
 const double kState[6] = {0.3, -0.7, 0.4, 0.1, -0.2, 0.5};
 
-void BM_RhsInterpreted(benchmark::State& st) {
-  interp::ModelOde ode(*arm().session.model(), arm().state);
+// The parsed arm's right-hand side at kState.
+void rhs_at_state(benchmark::State& st, Arm& a) {
+  interp::ModelOde ode(*a.session.model(), a.state);
   double ydot[6];
   for (auto _ : st) {
     ode.rhs(0.0, kState, ydot);
     benchmark::DoNotOptimize(ydot);
   }
 }
+
+void BM_RhsInterpreted(benchmark::State& st) { rhs_at_state(st, arm()); }
 BENCHMARK(BM_RhsInterpreted);
+
+void BM_RhsNative(benchmark::State& st) { rhs_at_state(st, arm_native()); }
+BENCHMARK(BM_RhsNative);
+
+// The JIT compiling the right-hand side's tape (LLVM already loaded).
+void BM_CompileRhs(benchmark::State& st) {
+  arm_native();  // LLVM loaded
+  for (auto _ : st) {
+    interp::Tape t = arm().session.model()->rhs();
+    t.seal();
+    if (!interp::compile_native(t)) std::abort();
+    benchmark::DoNotOptimize(t);
+  }
+}
+BENCHMARK(BM_CompileRhs)->Unit(benchmark::kMillisecond);
 
 void BM_RhsHandCoded(benchmark::State& st) {
   const test::ThreeLinkParams p = test::thesis_figures();
@@ -172,6 +203,13 @@ void BM_BdfInterpretedAd(benchmark::State& st) {
   simulate_bdf(st, ode, true);
 }
 BENCHMARK(BM_BdfInterpretedAd)->Unit(benchmark::kMillisecond);
+
+// Issue 10's case: the tapes' AD Jacobian, the right-hand side compiled.
+void BM_BdfNativeAd(benchmark::State& st) {
+  interp::ModelOde ode(*arm_native().session.model(), arm_native().state);
+  simulate_bdf(st, ode, true);
+}
+BENCHMARK(BM_BdfNativeAd)->Unit(benchmark::kMillisecond);
 
 // As BM_BdfInterpretedAd with the whole 6 x 6 LU instead of the Schur
 // complement of the velocities' three and CVODE's 51 steps at most between
@@ -285,6 +323,10 @@ int count(const std::string& which, int runs) {
   if (which != "bdf-ad" && which != "bdf-dq" && which != "bdf-hand" && which != "bdf-ad-whole" &&
       which != "bdf-ad-gen" && which != "dopri" && which != "dopri-gen")
     return 2;
+  // A first evaluation out of the count: with CLYDE_JIT=now it compiles the
+  // tape, so the count is of native runs.
+  double ydot[6];
+  ode.rhs(0.0, kState, ydot);
   CALLGRIND_TOGGLE_COLLECT;
   for (int r = 0; r < runs; ++r) {
     double y[6] = {0, 0, 0, 0, 0, 0};
@@ -299,6 +341,7 @@ int count(const std::string& which, int runs) {
 }
 
 int main(int argc, char** argv) {
+  setenv("CLYDE_JIT", "off", 0);  // interpreted unless the caller says
   if (argc == 4 && std::string(argv[1]) == "--count") return count(argv[2], std::atoi(argv[3]));
   if (argc == 2 && (std::string(argv[1]) == "--list" || std::string(argv[1]) == "--list-gen")) {
     // the right-hand side's tape: the listings' or ThreeLinkGen's
@@ -315,8 +358,10 @@ int main(int argc, char** argv) {
       std::cout << a << " / " << b << " = " << reporter.times[a] / reporter.times[b] << '\n';
   };
   ratio("BM_RhsInterpreted", "BM_RhsHandCoded");
+  ratio("BM_RhsNative", "BM_RhsHandCoded");
   ratio("BM_SimulateInterpreted", "BM_SimulateHandCoded");
   ratio("BM_BdfInterpretedAd", "BM_BdfHandCoded");
+  ratio("BM_BdfNativeAd", "BM_BdfHandCoded");
   ratio("BM_BdfInterpretedDq", "BM_BdfHandCoded");
   ratio("BM_BdfInterpretedAd", "BM_BdfInterpretedAdWhole");
   benchmark::Shutdown();
