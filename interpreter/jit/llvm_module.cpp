@@ -210,51 +210,65 @@ std::string message(LLVMErrorRef e) {
   return s;
 }
 
-// One LLJIT for the process, made at the first compilation and kept to the
-// end. Its callers (native_code.cpp) compile one tape at a time. Code
-// generation at LLVM's lowest level (fast instruction selection and
-// register allocation): the tape's function is already what it should be,
-// one basic block of operations in order, and the thesis arm's right-hand
-// side then compiles in about 1 ms against 6.6 ms at the default level, to
-// 1079 instructions an evaluation against 1041 (the interpreter: 1563).
+// A tape's code generation: LLVM's default level (greedy register
+// allocation, instruction scheduling) for a tape of up to kOptimisedSize
+// instructions, the lowest (fast instruction selection and register
+// allocation, linear in the tape) above. The tape's function is already what
+// it should be, one basic block of operations in order; the default level
+// makes it a few per cent faster, at a cost that grows faster than the tape.
+// Measured here: the thesis arm's right-hand side (76 operations) compiles
+// in 6.6 ms to 1041 instructions an evaluation at the default level, in
+// about 1 ms to 1079 at the lowest (the interpreter: 1563); a chain of 300
+// masses (2100 operations) in about 50 ms at the lowest, 150 to 250 ms at
+// the default.
+constexpr size_t kOptimisedSize = 500;
+
+// One LLJIT for each level, made at its first compilation and kept to the
+// end of the process. Its callers (native_code.cpp) compile one tape at a
+// time.
 struct Jit {
   LLVMOrcLLJITRef jit = nullptr;
   std::string error;
-  uint64_t tapes = 0;  // for unique names
 };
 
-Jit& shared_jit() {
-  static Jit j = [] {
-    Jit r;
-    LLVMInitializeNativeTarget();
-    LLVMInitializeNativeAsmPrinter();
-    LLVMOrcLLJITBuilderRef builder = LLVMOrcCreateLLJITBuilder();
-    {
-      char* triple = LLVMGetDefaultTargetTriple();
-      char* cpu = LLVMGetHostCPUName();
-      char* features = LLVMGetHostCPUFeatures();
-      LLVMTargetRef target = nullptr;
-      char* error = nullptr;
-      if (!LLVMGetTargetFromTriple(triple, &target, &error)) {
-        LLVMTargetMachineRef tm = LLVMCreateTargetMachine(target, triple, cpu, features,
-                                                          LLVMCodeGenLevelNone,
-                                                          LLVMRelocDefault, LLVMCodeModelJITDefault);
-        LLVMOrcLLJITBuilderSetJITTargetMachineBuilder(
-            builder, LLVMOrcJITTargetMachineBuilderCreateFromTargetMachine(tm));
-      }
-      LLVMDisposeMessage(error);
-      LLVMDisposeMessage(triple);
-      LLVMDisposeMessage(cpu);
-      LLVMDisposeMessage(features);
-    }
-    if (LLVMErrorRef err = LLVMOrcCreateLLJIT(&r.jit, builder)) {
-      r.error = "LLVM: " + message(err);
-      r.jit = nullptr;
-    }
-    return r;
-  }();
-  return j;
+Jit make_jit(LLVMCodeGenOptLevel level) {
+  Jit r;
+  LLVMInitializeNativeTarget();
+  LLVMInitializeNativeAsmPrinter();
+  LLVMOrcLLJITBuilderRef builder = LLVMOrcCreateLLJITBuilder();
+  char* triple = LLVMGetDefaultTargetTriple();
+  char* cpu = LLVMGetHostCPUName();
+  char* features = LLVMGetHostCPUFeatures();
+  LLVMTargetRef target = nullptr;
+  char* error = nullptr;
+  if (!LLVMGetTargetFromTriple(triple, &target, &error)) {
+    LLVMTargetMachineRef tm = LLVMCreateTargetMachine(target, triple, cpu, features, level,
+                                                      LLVMRelocDefault, LLVMCodeModelJITDefault);
+    LLVMOrcLLJITBuilderSetJITTargetMachineBuilder(
+        builder, LLVMOrcJITTargetMachineBuilderCreateFromTargetMachine(tm));
+  }
+  LLVMDisposeMessage(error);
+  LLVMDisposeMessage(triple);
+  LLVMDisposeMessage(cpu);
+  LLVMDisposeMessage(features);
+  if (LLVMErrorRef err = LLVMOrcCreateLLJIT(&r.jit, builder)) {
+    r.error = "LLVM: " + message(err);
+    r.jit = nullptr;
+  }
+  return r;
 }
+
+Jit& shared_jit(size_t instructions) {
+  if (instructions <= kOptimisedSize) {
+    static Jit optimised = make_jit(LLVMCodeGenLevelDefault);
+    return optimised;
+  }
+  static Jit fast = make_jit(LLVMCodeGenLevelNone);
+  return fast;
+}
+
+// Unique names for the tapes' functions.
+uint64_t tapes = 0;
 
 // Frees a tape's code.
 void release(LLVMOrcResourceTrackerRef tracker) {
@@ -283,7 +297,7 @@ __attribute__((visibility("default"))) void* clyde_jit_compile(const Instr* code
   e.ptr = LLVMPointerType(e.dbl, 0);
   LLVMTypeRef params[] = {e.ptr, e.ptr, LLVMPointerType(LLVMInt8TypeInContext(ctx), 0)};
   LLVMTypeRef type = LLVMFunctionType(LLVMVoidTypeInContext(ctx), params, 3, 0);
-  const std::string name = "tape" + std::to_string(++shared_jit().tapes);
+  const std::string name = "tape" + std::to_string(++tapes);
   LLVMValueRef f = LLVMAddFunction(mod, name.c_str(), type);
   // Unwind tables, so that an exception from a block call passes through.
   LLVMAddAttributeAtIndex(f, LLVMAttributeFunctionIndex,
@@ -310,7 +324,7 @@ __attribute__((visibility("default"))) void* clyde_jit_compile(const Instr* code
   }
   LLVMOrcThreadSafeModuleRef tsm = LLVMOrcCreateNewThreadSafeModule(mod, tsc);
   LLVMOrcDisposeThreadSafeContext(tsc);  // the module holds it
-  Jit& j = shared_jit();
+  Jit& j = shared_jit(n);
   if (!j.jit) {
     say(why, why_size, j.error);
     LLVMOrcDisposeThreadSafeModule(tsm);

@@ -108,7 +108,7 @@ uint64_t runs_before_compiling(size_t instructions, Policy p) {
     case Policy::Auto: break;
   }
   // Compiled code saves about a nanosecond an operation (the thesis arm's
-  // right-hand side: 1563 instructions interpreted, 1079 compiled, for 76
+  // right-hand side: 1563 instructions interpreted, 1041 compiled, for 76
   // operations), and the first compilation in a process costs about 30 ms,
   // so a tape is compiled once it has run some 2e7 operations.
   constexpr uint64_t kOperations = 20'000'000;

@@ -5,7 +5,7 @@
 // A tape is interpreted first. Once it has run enough times that compiling
 // it pays, it is compiled and runs natively from then on. Measured here:
 // the first compilation in a process costs about 30 ms (loading LLVM and
-// making its JIT; 54 MB more resident), each later one about 1 ms for
+// making its JIT; 57 MB more resident), each later one about 6 ms for
 // the thesis arm's right-hand side (76 operations). The
 // environment variable CLYDE_JIT chooses otherwise: `off` (interpret
 // always), `now` (compile at the first run), `auto` (the default).

@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <limits>
 #include <memory>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -77,6 +78,42 @@ TEST(Jit, EveryOperationGivesTheInterpretersBits) {
             ++cases;
           }
     EXPECT_GT(cases, 0) << op_name(op);
+  }
+}
+
+TEST(Jit, ALongTapeGivesTheInterpretersBits) {
+  // 2000 operations (above llvm_module.cpp's kOptimisedSize: the other code
+  // generation level), each of the plain, locked and sincos ones over slots
+  // written before, from 8 inputs, with 3 modes.
+  std::mt19937 rng(7);
+  constexpr uint32_t kInputs = 8, kOps = 2000;
+  std::vector<Op> ops;
+  for (size_t i = 0; i < op_count; ++i)
+    if (Op(i) != Op::Call) ops.push_back(Op(i));
+  Tape interpreted, native;
+  uint32_t next = kInputs;
+  for (uint32_t k = 0; k < kOps; ++k) {
+    const Op op = ops[rng() % ops.size()];
+    auto operand = [&] { return static_cast<uint32_t>(rng() % next); };
+    Instr in{op, next, operand(), operand(), is_locked(op) ? static_cast<uint32_t>(rng() % 3) : operand()};
+    if (op == Op::SinCos) in.c = ++next;
+    interpreted.code.push_back(in);
+    ++next;
+  }
+  native.code = interpreted.code;
+  native.seal();
+  std::string why;
+  ASSERT_TRUE(compile_native(native, &why)) << why;
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<double> s1(next), s2;
+    std::uniform_real_distribution<double> u(-3, 3);
+    for (uint32_t i = 0; i < kInputs; ++i) s1[i] = u(rng);
+    s2 = s1;
+    const double modes[3] = {0, 1, -1};
+    run(interpreted, s1.data(), modes);
+    run(native, s2.data(), modes);
+    for (uint32_t i = 0; i < next; ++i)
+      ASSERT_TRUE(same_bits(s1[i], s2[i])) << "slot " << i << ": " << s1[i] << " against " << s2[i];
   }
 }
 
