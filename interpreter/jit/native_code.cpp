@@ -22,6 +22,10 @@ struct Module {
 const Module& module() {
   static const Module m = [] {
     Module r;
+    if (std::string_view(CLYDE_JIT_MODULE).empty()) {
+      r.why = "Clyde was built without LLVM (llvm-14-dev): tapes are only interpreted";
+      return r;
+    }
     void* h = dlopen(CLYDE_JIT_MODULE, RTLD_NOW | RTLD_LOCAL);
     if (!h) {
       const char* e = dlerror();
