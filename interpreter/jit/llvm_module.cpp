@@ -219,8 +219,8 @@ std::string message(LLVMErrorRef e) {
 // Measured here: the thesis arm's right-hand side (76 operations) compiles
 // in 6.6 ms to 1041 instructions an evaluation at the default level, in
 // about 1 ms to 1079 at the lowest (the interpreter: 1563); a chain of 300
-// masses (2100 operations) in about 50 ms at the lowest, 150 to 250 ms at
-// the default.
+// masses (600 statements) added about 50 ms to a whole process at the
+// lowest, 150 to 250 ms at the default (LLVM's loading included).
 constexpr size_t kOptimisedSize = 500;
 
 // One LLJIT for each level, made at its first compilation and kept to the

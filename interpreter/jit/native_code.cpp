@@ -3,6 +3,7 @@
 #include <dlfcn.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <iterator>
 #include <mutex>
@@ -100,6 +101,8 @@ Policy policy() {
     const std::string_view s = v ? v : "";
     if (s == "off") return Policy::Off;
     if (s == "now") return Policy::Now;
+    if (!s.empty() && s != "auto")
+      std::fprintf(stderr, "clyde: CLYDE_JIT=%s is not off, now or auto; auto it is\n", v);
     return Policy::Auto;
   }();
   return p;
